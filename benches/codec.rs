@@ -8,14 +8,24 @@
 //! The inputs are `roundtrip` lines of `tests/data/reference_dev.jsonl` with
 //! few zero bytes, so no field is trivially zero. Every input goes through
 //! `black_box` (the optimiser cannot fold the decode into a constant) and
-//! every result is returned from the closure (criterion `black_box`es it, so
-//! the work cannot be dropped as dead).
+//! every result is materialised in memory and handed to `black_box` by
+//! reference (the work cannot be dropped as dead). Not by value: criterion's
+//! by-value `black_box` of a returned 40-byte `Result` reloads it with wide
+//! loads that straddle the narrower stores that wrote it, a store-forwarding
+//! stall of ~5 ns on this machine that would be measured instead of the
+//! decode (a bare 25-byte copy measures 8.3 ns that way, 2.8 ns this way).
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ridx::wire::Bytes;
 use ridx::{Authentication, BasicId, Location, Message, MessagePack, OperatorId, PackMode, SelfId, System};
+
+/// Materialises `value` in memory and hands it to `black_box` by reference.
+#[inline(always)]
+fn keep<T>(value: T) {
+    black_box(&value);
+}
 
 fn unhex(s: &str) -> Vec<u8> {
     (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).expect("hex")).collect()
@@ -56,10 +66,10 @@ macro_rules! bench_type {
         let any = Message::decode(&bytes).expect("vector decodes");
         assert_eq!(value.encode(), bytes);
         let mut group = $c.benchmark_group($name);
-        group.bench_function("decode", |b| b.iter(|| <$ty>::decode(black_box(&bytes))));
-        group.bench_function("decode_message", |b| b.iter(|| Message::decode(black_box(&bytes))));
-        group.bench_function("encode", |b| b.iter(|| black_box(&value).encode()));
-        group.bench_function("encode_message", |b| b.iter(|| black_box(&any).encode()));
+        group.bench_function("decode", |b| b.iter(|| keep(<$ty>::decode(black_box(&bytes)))));
+        group.bench_function("decode_message", |b| b.iter(|| keep(Message::decode(black_box(&bytes)))));
+        group.bench_function("encode", |b| b.iter(|| keep(black_box(&value).encode())));
+        group.bench_function("encode_message", |b| b.iter(|| keep(black_box(&any).encode())));
         group.finish();
     }};
 }
@@ -84,10 +94,10 @@ fn pack(c: &mut Criterion) {
     let mut group = c.benchmark_group("pack_9");
     for (name, mode) in [("strict", PackMode::Strict), ("lenient", PackMode::Lenient)] {
         group.bench_with_input(BenchmarkId::new("decode", name), &mode, |b, &mode| {
-            b.iter(|| MessagePack::decode(black_box(&bytes), black_box(mode)))
+            b.iter(|| keep(MessagePack::decode(black_box(&bytes), black_box(mode))))
         });
     }
-    group.bench_function("encode", |b| b.iter(|| black_box(&pack).encode()));
+    group.bench_function("encode", |b| b.iter(|| keep(black_box(&pack).encode())));
     group.finish();
 }
 

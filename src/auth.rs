@@ -141,18 +141,24 @@ fn check_first(last_page_index: u8, length: u8) -> Result<(), DecodeError> {
     Ok(())
 }
 
-/// A decoded or built Authentication message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Authentication {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Authentication type.
-    pub auth_type: AuthType,
-    /// The page.
-    pub page: AuthPage,
-}
+/// A decoded or built Authentication message: its 25-byte wire image, read
+/// and written through typed accessors (see [`crate::Location`]). A value
+/// always holds a valid page: page 0's limits are checked when it is decoded
+/// or when its [`AuthPage`] is built.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Authentication(Bytes);
 
 impl Authentication {
+    /// An authentication page with protocol version 2.
+    pub fn new(auth_type: AuthType, page: AuthPage) -> Self {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        let mut m = Self(b);
+        m.set_auth_type(auth_type);
+        m.set_page(page);
+        m
+    }
+
     /// Decodes an Authentication page. Page 0 is refused, as by the
     /// reference, if `last_page_index` ≥ 16 or `length` > 17 + 23·`last_page_index`.
     #[inline]
@@ -163,45 +169,94 @@ impl Authentication {
 
     #[inline]
     pub(crate) fn decode_unchecked(b: &Bytes) -> Result<Self, DecodeError> {
-        let page_number = wire::get_bits(b, field::DATA_PAGE);
-        let page = if page_number == 0 {
-            let last_page_index = wire::get_u8(b, field::LAST_PAGE_INDEX);
-            let length = wire::get_u8(b, field::LENGTH);
-            check_first(last_page_index, length)?;
-            let first: [u8; FIRST_PAGE_DATA_LEN] = wire::get_array(b, field::FIRST_PAGE_DATA);
-            let mut data = [0u8; PAGE_DATA_LEN];
-            data[..FIRST_PAGE_DATA_LEN].copy_from_slice(&first);
-            let timestamp = Since2019(wire::get_u32(b, field::TIMESTAMP));
-            AuthPage { number: 0, header: FirstPageHeader { last_page_index, length, timestamp }, data }
-        } else {
-            AuthPage { number: page_number, header: NO_HEADER, data: wire::get_array(b, field::PAGE_DATA) }
-        };
-        Ok(Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            auth_type: AuthType::from_wire(wire::get_bits(b, field::AUTH_TYPE)),
-            page,
-        })
+        if wire::get_bits(b, field::DATA_PAGE) == 0 {
+            check_first(wire::get_u8(b, field::LAST_PAGE_INDEX), wire::get_u8(b, field::LENGTH))?;
+        }
+        Ok(Self(*b))
     }
 
     /// Encodes the page.
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    code_field! {
+        /// Authentication type.
+        auth_type / set_auth_type / with_auth_type: AuthType = field::AUTH_TYPE
+    }
+
+    /// The page number, 0–15.
+    #[inline(always)]
+    pub const fn page_number(&self) -> u8 {
+        wire::get_bits(&self.0, field::DATA_PAGE)
+    }
+
+    /// The page's data bytes (17 on page 0, 23 on the others).
     #[inline]
-    pub fn encode(&self) -> Bytes {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        wire::put_bits(&mut b, field::AUTH_TYPE, self.auth_type.code());
-        let page = &self.page;
+    pub fn data(&self) -> &[u8] {
+        let f = if self.page_number() == 0 { field::FIRST_PAGE_DATA } else { field::PAGE_DATA };
+        &self.0[f.byte..f.byte + f.len()]
+    }
+
+    /// The page.
+    pub fn page(&self) -> AuthPage {
+        let b = &self.0;
+        let number = self.page_number();
+        if number == 0 {
+            let first: [u8; FIRST_PAGE_DATA_LEN] = wire::get_array(b, field::FIRST_PAGE_DATA);
+            let mut data = [0u8; PAGE_DATA_LEN];
+            data[..FIRST_PAGE_DATA_LEN].copy_from_slice(&first);
+            let header = FirstPageHeader {
+                last_page_index: wire::get_u8(b, field::LAST_PAGE_INDEX),
+                length: wire::get_u8(b, field::LENGTH),
+                timestamp: Since2019(wire::get_u32(b, field::TIMESTAMP)),
+            };
+            AuthPage { number, header, data }
+        } else {
+            AuthPage { number, header: NO_HEADER, data: wire::get_array(b, field::PAGE_DATA) }
+        }
+    }
+
+    /// Replaces the page (number, page 0's header, data).
+    pub fn set_page(&mut self, page: AuthPage) {
+        let b = &mut self.0;
+        wire::put_bits(b, field::DATA_PAGE, page.number);
         if let Some(header) = page.header() {
-            wire::put_u8(&mut b, field::LAST_PAGE_INDEX, header.last_page_index);
-            wire::put_u8(&mut b, field::LENGTH, header.length);
-            wire::put_u32(&mut b, field::TIMESTAMP, header.timestamp.0);
+            wire::put_u8(b, field::LAST_PAGE_INDEX, header.last_page_index);
+            wire::put_u8(b, field::LENGTH, header.length);
+            wire::put_u32(b, field::TIMESTAMP, header.timestamp.0);
             let mut first = [0u8; FIRST_PAGE_DATA_LEN];
             first.copy_from_slice(page.data());
-            wire::put_array(&mut b, field::FIRST_PAGE_DATA, &first);
+            wire::put_array(b, field::FIRST_PAGE_DATA, &first);
         } else {
-            wire::put_bits(&mut b, field::DATA_PAGE, page.number);
-            wire::put_array(&mut b, field::PAGE_DATA, &page.data);
+            wire::put_array(b, field::PAGE_DATA, &page.data);
         }
-        b
+    }
+
+    /// This message with its page replaced.
+    #[must_use]
+    pub fn with_page(mut self, page: AuthPage) -> Self {
+        self.set_page(page);
+        self
+    }
+}
+
+impl core::fmt::Debug for Authentication {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Authentication")
+            .field("protocol_version", &self.protocol_version())
+            .field("auth_type", &self.auth_type())
+            .field("page", &self.page())
+            .finish()
     }
 }
 
@@ -226,6 +281,18 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn page_round_trips(mut b in proptest::array::uniform25(any::<u8>())) {
+            b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
+            if let Ok(m) = Authentication::decode(&b) {
+                let rebuilt = Authentication::new(m.auth_type(), m.page()).with_protocol_version(m.protocol_version());
+                prop_assert_eq!(rebuilt, m);
+                let page = m.page();
+                prop_assert_eq!(page.data(), m.data());
+                prop_assert_eq!(m.page().number(), m.page_number());
+            }
+        }
+
         #[test]
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
             b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);

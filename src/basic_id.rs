@@ -50,55 +50,101 @@ impl UasId {
     }
 }
 
-/// A decoded or built Basic ID message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct BasicId {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// ID type.
-    pub id_type: IdType,
-    /// UA type.
-    pub ua_type: UaType,
-    /// The ID.
-    pub uas_id: UasId,
-    /// Reserved bytes 22–24 (zero when sent; kept when received).
-    pub reserved: [u8; 3],
+/// A decoded or built Basic ID message: its 25-byte wire image, read and
+/// written through typed accessors (see [`crate::Location`]).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct BasicId(Bytes);
+
+impl Default for BasicId {
+    /// Protocol version 2, every field zero on the wire.
+    fn default() -> Self {
+        Self::EMPTY
+    }
 }
 
 impl BasicId {
+    /// Protocol version 2, every other byte zero.
+    pub const EMPTY: Self = {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        Self(b)
+    };
+
+    /// Every byte zero (protocol version 0): the pack's filler.
+    pub(crate) const ZEROS: Self = Self([0; 25]);
+
     /// A Basic ID with reserved bytes zero and protocol version 2.
     pub fn new(id_type: IdType, ua_type: UaType, uas_id: UasId) -> Self {
-        Self { protocol_version: ProtocolVersion::default(), id_type, ua_type, uas_id, reserved: [0; 3] }
+        Self::EMPTY.with_id_type(id_type).with_ua_type(ua_type).with_uas_id(uas_id)
     }
 
     /// Decodes a Basic ID. Only the type nibble is checked (as the reference does).
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self::decode_unchecked(bytes))
+        Ok(Self(*bytes))
     }
 
-    #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Self {
-        Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            id_type: IdType::from_wire(wire::get_bits(b, field::ID_TYPE)),
-            ua_type: UaType::from_wire(wire::get_bits(b, field::UA_TYPE)),
-            uas_id: UasId(wire::get_array(b, field::UAS_ID)),
-            reserved: wire::get_array(b, field::RESERVED),
-        }
+    #[inline(always)]
+    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
     }
 
     /// Encodes the message.
-    #[inline]
-    pub fn encode(&self) -> Bytes {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        wire::put_bits(&mut b, field::ID_TYPE, self.id_type.code());
-        wire::put_bits(&mut b, field::UA_TYPE, self.ua_type.code());
-        wire::put_array(&mut b, field::UAS_ID, &self.uas_id.0);
-        wire::put_array(&mut b, field::RESERVED, &self.reserved);
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    code_field! {
+        /// ID type.
+        id_type / set_id_type / with_id_type: IdType = field::ID_TYPE
+    }
+
+    code_field! {
+        /// UA type.
+        ua_type / set_ua_type / with_ua_type: UaType = field::UA_TYPE
+    }
+
+    wire_field! {
+        /// The ID.
+        uas_id / set_uas_id / with_uas_id: UasId,
+        read |b| UasId(wire::get_array(b, field::UAS_ID)),
+        write |b, v| wire::put_array(b, field::UAS_ID, &v.0)
+    }
+
+    /// The UAS ID's bytes before the first NUL (the text of a text ID), read
+    /// in place: `uas_id().text()` without the copy.
+    pub fn uas_id_text(&self) -> &[u8] {
+        let f = field::UAS_ID;
+        wire::until_nul(&self.0[f.byte..f.byte + f.len()])
+    }
+
+    wire_field! {
+        /// Reserved bytes 22–24 (zero when sent; kept when received).
+        reserved / set_reserved / with_reserved: [u8; 3],
+        read |b| wire::get_array(b, field::RESERVED),
+        write |b, v| wire::put_array(b, field::RESERVED, &v)
+    }
+}
+
+impl core::fmt::Debug for BasicId {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("BasicId")
+            .field("protocol_version", &self.protocol_version())
+            .field("id_type", &self.id_type())
+            .field("ua_type", &self.ua_type())
+            .field("uas_id", &self.uas_id())
+            .field("reserved", &self.reserved())
+            .finish()
     }
 }
 
@@ -112,10 +158,10 @@ mod tests {
         // TRANSPORTS.md's synthetic BLE frame: Basic ID "jMTLSp5vX|wiJ6".
         let hex = b"\x02\x1ejMTLSp5vX|wiJ6\0\0\0\0\0\0\0\0\0";
         let m = BasicId::decode(hex).unwrap();
-        assert_eq!(m.id_type, IdType::SERIAL_NUMBER);
-        assert_eq!(m.ua_type, UaType::GROUND_OBSTACLE);
-        assert_eq!(m.uas_id.text(), b"jMTLSp5vX|wiJ6");
-        assert_eq!(m.protocol_version.code(), 2);
+        assert_eq!(m.id_type(), IdType::SERIAL_NUMBER);
+        assert_eq!(m.ua_type(), UaType::GROUND_OBSTACLE);
+        assert_eq!(m.uas_id_text(), b"jMTLSp5vX|wiJ6");
+        assert_eq!(m.protocol_version().code(), 2);
         assert_eq!(&m.encode(), hex);
     }
 
@@ -130,6 +176,21 @@ mod tests {
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
             b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
             prop_assert_eq!(BasicId::decode(&b).unwrap().encode(), b);
+        }
+
+        /// Each setter writes its field's bits (the field table's) and no others.
+        #[test]
+        fn setters_write_only_their_bits(mut a in proptest::array::uniform25(any::<u8>()), mut d in proptest::array::uniform25(any::<u8>())) {
+            a[0] &= 0x0F;
+            d[0] &= 0x0F;
+            let (a, d) = (BasicId::decode(&a).unwrap(), BasicId::decode(&d).unwrap());
+            assert_setter!(a, d, protocol_version / set_protocol_version, [field::PROTOCOL_VERSION]);
+            assert_setter!(a, d, id_type / set_id_type, [field::ID_TYPE]);
+            assert_setter!(a, d, ua_type / set_ua_type, [field::UA_TYPE]);
+            assert_setter!(a, d, uas_id / set_uas_id, [field::UAS_ID]);
+            assert_setter!(a, d, reserved / set_reserved, [field::RESERVED]);
+            let id = a.uas_id();
+            prop_assert_eq!(a.uas_id_text(), id.text());
         }
     }
 }

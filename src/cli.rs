@@ -19,49 +19,44 @@ pub fn examples() -> Vec<(&'static str, Vec<u8>)> {
         UasId::from_text(b"1596F3A7C2D84E0B").expect("16 bytes fit"),
     )
     .into();
-    let location = Location {
-        status: Status::AIRBORNE,
-        direction: Direction::from_degrees(87.0).expect("in range"),
-        speed_horizontal: HorizontalSpeed::from_metres_per_second(12.5).expect("in range"),
-        speed_vertical: VerticalSpeed::from_metres_per_second(-0.5).expect("in range"),
-        latitude: Angle::latitude("latitude", 50.8634286).expect("in range"),
-        longitude: Angle::longitude("longitude", 4.6808012).expect("in range"),
-        altitude_baro: Altitude::from_metres("altitude_baro", 112.5).expect("in range"),
-        altitude_geo: Altitude::from_metres("altitude_geo", 158.0).expect("in range"),
-        height_type: HeightType::OVER_TAKEOFF,
-        height: Altitude::from_metres("height", 95.5).expect("in range"),
-        horiz_accuracy: HorizontalAccuracy::from_metres(2.4),
-        vert_accuracy: VerticalAccuracy::from_metres(4.0),
-        baro_accuracy: VerticalAccuracy::METER_3,
-        speed_accuracy: SpeedAccuracy::MPS_0_3,
-        timestamp: TenthsAfterHour::from_seconds(1834.2).expect("in range"),
-        ts_accuracy: TimestampAccuracy::from_seconds(0.1),
-        ..Default::default()
-    }
-    .into();
-    let auth: Message = Authentication {
-        protocol_version: ProtocolVersion::default(),
-        auth_type: AuthType::UAS_ID_SIGNATURE,
-        page: AuthPage::first(1, 40, Since2019(250_000_000), *b"signature, part 1").expect("valid page 0"),
-    }
+    let location = Location::default()
+        .with_status(Status::AIRBORNE)
+        .with_direction(Direction::from_degrees(87.0).expect("in range"))
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(12.5).expect("in range"))
+        .with_speed_vertical(VerticalSpeed::from_metres_per_second(-0.5).expect("in range"))
+        .with_latitude(Angle::latitude("latitude", 50.8634286).expect("in range"))
+        .with_longitude(Angle::longitude("longitude", 4.6808012).expect("in range"))
+        .with_altitude_baro(Altitude::from_metres("altitude_baro", 112.5).expect("in range"))
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", 158.0).expect("in range"))
+        .with_height_type(HeightType::OVER_TAKEOFF)
+        .with_height(Altitude::from_metres("height", 95.5).expect("in range"))
+        .with_horiz_accuracy(HorizontalAccuracy::from_metres(2.4))
+        .with_vert_accuracy(VerticalAccuracy::from_metres(4.0))
+        .with_baro_accuracy(VerticalAccuracy::METER_3)
+        .with_speed_accuracy(SpeedAccuracy::MPS_0_3)
+        .with_timestamp(TenthsAfterHour::from_seconds(1834.2).expect("in range"))
+        .with_ts_accuracy(TimestampAccuracy::from_seconds(0.1))
+        .into();
+    let auth: Message = Authentication::new(
+        AuthType::UAS_ID_SIGNATURE,
+        AuthPage::first(1, 40, Since2019(250_000_000), *b"signature, part 1").expect("valid page 0"),
+    )
     .into();
     let self_id: Message = SelfId::from_text(DescType::TEXT, b"Power line survey").expect("fits").into();
-    let system: Message = System {
-        operator_location_type: OperatorLocationType::LIVE_GNSS,
-        classification_type: ClassificationType::EU,
-        operator_latitude: Angle::latitude("operator_latitude", 50.8629).expect("in range"),
-        operator_longitude: Angle::longitude("operator_longitude", 4.6790).expect("in range"),
-        area_count: 1,
-        area_radius: AreaRadius::from_metres(0).expect("in range"),
-        area_ceiling: Altitude::UNKNOWN,
-        area_floor: Altitude::UNKNOWN,
-        category_eu: CategoryEu::OPEN,
-        class_eu: ClassEu::CLASS_2,
-        operator_altitude_geo: Altitude::from_metres("operator_altitude_geo", 62.0).expect("in range"),
-        timestamp: Since2019(250_000_123),
-        ..Default::default()
-    }
-    .into();
+    let system: Message = System::default()
+        .with_operator_location_type(OperatorLocationType::LIVE_GNSS)
+        .with_classification_type(ClassificationType::EU)
+        .with_operator_latitude(Angle::latitude("operator_latitude", 50.8629).expect("in range"))
+        .with_operator_longitude(Angle::longitude("operator_longitude", 4.6790).expect("in range"))
+        .with_area_count(1)
+        .with_area_radius(AreaRadius::from_metres(0).expect("in range"))
+        .with_area_ceiling(Altitude::UNKNOWN)
+        .with_area_floor(Altitude::UNKNOWN)
+        .with_category_eu(CategoryEu::OPEN)
+        .with_class_eu(ClassEu::CLASS_2)
+        .with_operator_altitude_geo(Altitude::from_metres("operator_altitude_geo", 62.0).expect("in range"))
+        .with_timestamp(Since2019(250_000_123))
+        .into();
     let operator_id: Message =
         OperatorId::from_text(OperatorIdType::OPERATOR_ID, b"BEL-OP-0042XYZ").expect("fits").into();
     let pack = MessagePack::new(&[basic_id, location, system, operator_id]).expect("a valid pack");
@@ -321,7 +316,7 @@ pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result
         _ => None,
     });
     let reference = first_location.ok_or("aircraft A has no Location message")?;
-    let frame = LocalFrame::new(reference.latitude.degrees(), reference.longitude.degrees())
+    let frame = LocalFrame::new(reference.latitude().degrees(), reference.longitude().degrees())
         .ok_or("aircraft A's Location is not a valid latitude/longitude")?;
     let sa = assemble(&ma, &frame, None).ok_or("aircraft A has no usable Location message")?;
     let sb = assemble(&mb, &frame, None).ok_or("aircraft B has no usable Location message")?;
@@ -428,7 +423,7 @@ const SUMMARY_TYPES: [(crate::MessageType, &str, &str); 6] = [
 ];
 
 fn uas_id_text(basic_id: &crate::BasicId) -> String {
-    if basic_id.id_type.is_text() { j::latin1(basic_id.uas_id.text()) } else { j::hex(&basic_id.uas_id.0) }
+    if basic_id.id_type().is_text() { j::latin1(basic_id.uas_id_text()) } else { j::hex(&basic_id.uas_id().0) }
 }
 
 /// `ridx capture --aircraft --json`: one JSON object per aircraft.
@@ -445,9 +440,9 @@ pub fn aircraft_json(aircraft: &crate::tracker::Aircraft) -> String {
         })
         .collect();
     let position = aircraft.location().map(|(l, received)| {
-        json!({"latitude": l.latitude.degrees(), "longitude": l.longitude.degrees(),
-               "altitude_geo": l.altitude_geo.metres(), "altitude_baro": l.altitude_baro.metres(),
-               "height": l.height.metres(), "time": received.time})
+        json!({"latitude": l.latitude().degrees(), "longitude": l.longitude().degrees(),
+               "altitude_geo": l.altitude_geo().metres(), "altitude_baro": l.altitude_baro().metres(),
+               "height": l.height().metres(), "time": received.time})
     });
     let mut counts = serde_json::Map::new();
     let mut intervals = serde_json::Map::new();
@@ -499,9 +494,9 @@ pub fn aircraft_table<'a>(aircraft: impl Iterator<Item = &'a crate::tracker::Air
             .collect();
         let (lat, lon, alt) = match a.location() {
             Some((l, _)) => (
-                alloc::format!("{:.7}", l.latitude.degrees()),
-                alloc::format!("{:.7}", l.longitude.degrees()),
-                l.altitude_geo.metres().map_or("-".into(), |m| alloc::format!("{m:.1}")),
+                alloc::format!("{:.7}", l.latitude().degrees()),
+                alloc::format!("{:.7}", l.longitude().degrees()),
+                l.altitude_geo().metres().map_or("-".into(), |m| alloc::format!("{m:.1}")),
             ),
             None => ("-".into(), "-".into(), "-".into()),
         };
@@ -512,7 +507,7 @@ pub fn aircraft_table<'a>(aircraft: impl Iterator<Item = &'a crate::tracker::Air
         intervals.push(ms(a.observed_extension_interval()));
         let extension = match a.latest_extension().map(|r| &r.message) {
             Some(Message::Extension(e)) => {
-                let b = &e.body;
+                let b = &e.body();
                 let m = |v: Option<f64>| v.map_or("?".into(), |v| alloc::format!("{v}"));
                 alloc::format!(
                     "candidate {} size {} m, σh {} m, σv {} m, Δt {} s, {}",

@@ -41,6 +41,7 @@
 //! pair cannot be built, only received (and rejected as
 //! [`ExtensionError::Inconsistent`]).
 
+use crate::wire::Bytes;
 use core::ops::Range;
 
 /// Bytes 1–3 of both carriages: Self-ID description type 201 (0xC9), then
@@ -604,20 +605,27 @@ pub enum Carriage {
 }
 
 /// A uNMAC extension message: the body and the message that carries it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct Extension {
-    /// The carrying message.
-    pub carriage: Carriage,
-    /// Protocol version nibble of byte 0.
-    pub protocol_version: crate::ProtocolVersion,
-    /// The extension's fields.
-    pub body: ExtensionBody,
-}
+///
+/// Like the standard messages, the value is its 25-byte wire image (checked
+/// once, when decoded or built): [`Extension::body`] reads the fields.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Extension(Bytes);
 
 impl Extension {
     /// An extension in the given carriage with protocol version 2.
     pub fn new(carriage: Carriage, body: ExtensionBody) -> Self {
-        Self { carriage, protocol_version: crate::ProtocolVersion::default(), body }
+        let mut b = [0u8; 25];
+        let message_type = match carriage {
+            Carriage::SelfId => SELF_ID_MESSAGE_TYPE,
+            Carriage::Native => NATIVE_MESSAGE_TYPE,
+        };
+        b[field::HEADER] = (message_type << 4) | crate::ProtocolVersion::F3411_22.code();
+        b[field::DESC_TYPE] = MARKER[0];
+        b[field::MAGIC].copy_from_slice(&MARKER[1..]);
+        let mut out = [0u8; BODY_LEN];
+        body.encode_into(&mut out);
+        b[field::BODY].copy_from_slice(&out);
+        Self(b)
     }
 
     /// True if `bytes` is marked as an extension that this decoder reads:
@@ -638,14 +646,10 @@ impl Extension {
     /// message whose body breaks a rule is refused with
     /// `DecodeError::BadExtension` naming the field.
     pub fn decode(bytes: &[u8; 25]) -> Result<Self, crate::DecodeError> {
-        let carriage = match bytes[field::HEADER] >> 4 {
-            SELF_ID_MESSAGE_TYPE if Self::is_marked(bytes) => Carriage::SelfId,
-            NATIVE_MESSAGE_TYPE if Self::is_marked(bytes) => Carriage::Native,
-            actual => return Err(crate::DecodeError::WrongType { expected: SELF_ID_MESSAGE_TYPE, actual }),
-        };
-        let mut body = [0u8; BODY_LEN];
-        body.copy_from_slice(&bytes[field::BODY]);
-        let body = ExtensionBody::decode(&body).map_err(|e| crate::DecodeError::BadExtension {
+        if !Self::is_marked(bytes) {
+            return Err(crate::DecodeError::WrongType { expected: SELF_ID_MESSAGE_TYPE, actual: bytes[0] >> 4 });
+        }
+        ExtensionBody::decode(Self::body_bytes(bytes)).map_err(|e| crate::DecodeError::BadExtension {
             field: e.field(),
             value: match e {
                 ExtensionError::UnknownVersion { version } => version as u32,
@@ -661,31 +665,75 @@ impl Extension {
                 _ => crate::ExtensionRule::OutOfRange,
             },
         })?;
-        Ok(Self { carriage, protocol_version: crate::ProtocolVersion::from_wire(bytes[0]), body })
+        Ok(Self(*bytes))
+    }
+
+    fn body_bytes(bytes: &Bytes) -> &[u8; BODY_LEN] {
+        match bytes.last_chunk::<BODY_LEN>() {
+            Some(body) => body,
+            None => &[0; BODY_LEN], // unreachable: BODY is the last 21 of 25 bytes
+        }
+    }
+
+    /// The carrying message.
+    pub const fn carriage(&self) -> Carriage {
+        if self.0[field::HEADER] >> 4 == NATIVE_MESSAGE_TYPE { Carriage::Native } else { Carriage::SelfId }
+    }
+
+    protocol_version_field!();
+
+    /// The extension's fields.
+    pub fn body(&self) -> ExtensionBody {
+        match ExtensionBody::decode(Self::body_bytes(&self.0)) {
+            Ok(body) => body,
+            // Unreachable: the bytes were checked when the value was built.
+            Err(_) => ExtensionBody::new(Candidate::One),
+        }
+    }
+
+    /// Replaces the body.
+    pub fn set_body(&mut self, body: ExtensionBody) {
+        let mut out = [0u8; BODY_LEN];
+        body.encode_into(&mut out);
+        self.0[field::BODY].copy_from_slice(&out);
+    }
+
+    /// This extension with its body replaced.
+    #[must_use]
+    pub fn with_body(mut self, body: ExtensionBody) -> Self {
+        self.set_body(body);
+        self
     }
 
     /// `spec/extension.md` §4: the extension qualifies `location` of the
     /// aircraft whose Basic ID is `basic_id` only if it names that Location's
     /// raw timestamp and the CRC of that UAS ID.
     pub fn qualifies(&self, location: &crate::Location, basic_id: &crate::BasicId) -> bool {
-        self.body.location_timestamp == location.timestamp.raw()
-            && self.body.uas_id_check == uas_id_check(&basic_id.uas_id.0)
+        let body = Self::body_bytes(&self.0);
+        get_u16(body, field::LOCATION_TIMESTAMP) == location.timestamp().raw()
+            && get_u16(body, field::UAS_ID_CHECK) == uas_id_check(&basic_id.uas_id().0)
     }
 
     /// Encodes the message.
-    pub fn encode(&self) -> [u8; 25] {
-        let mut b = [0u8; 25];
-        let message_type = match self.carriage {
-            Carriage::SelfId => SELF_ID_MESSAGE_TYPE,
-            Carriage::Native => NATIVE_MESSAGE_TYPE,
-        };
-        b[field::HEADER] = (message_type << 4) | self.protocol_version.code();
-        b[field::DESC_TYPE] = MARKER[0];
-        b[field::MAGIC].copy_from_slice(&MARKER[1..]);
-        let mut body = [0u8; BODY_LEN];
-        self.body.encode_into(&mut body);
-        b[field::BODY].copy_from_slice(&body);
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> [u8; 25] {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+}
+
+impl core::fmt::Debug for Extension {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Extension")
+            .field("carriage", &self.carriage())
+            .field("protocol_version", &self.protocol_version())
+            .field("body", &self.body())
+            .finish()
     }
 }
 

@@ -158,10 +158,10 @@ impl From<&BasicId> for BasicIdJson {
     fn from(m: &BasicId) -> Self {
         Self {
             message_type: "basic_id",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            ua_type: m.ua_type.into(),
-            id_type: m.id_type.into(),
-            uas_id: if m.id_type.is_text() { latin1(m.uas_id.text()) } else { hex(&m.uas_id.0) },
+            protocol_version: Some(m.protocol_version().code() as i64),
+            ua_type: m.ua_type().into(),
+            id_type: m.id_type().into(),
+            uas_id: if m.id_type().is_text() { latin1(m.uas_id_text()) } else { hex(&m.uas_id().0) },
         }
     }
 }
@@ -175,13 +175,12 @@ impl TryFrom<&BasicIdJson> for BasicId {
         } else {
             UasId(from_hex("uas_id", &j.uas_id)?)
         };
-        Ok(BasicId {
-            protocol_version: version(j.protocol_version)?,
-            id_type,
-            ua_type: UaType::try_from(&j.ua_type)?,
-            uas_id,
-            reserved: [0; 3],
-        })
+        Ok(BasicId::default()
+            .with_protocol_version(version(j.protocol_version)?)
+            .with_id_type(id_type)
+            .with_ua_type(UaType::try_from(&j.ua_type)?)
+            .with_uas_id(uas_id)
+            .with_reserved([0; 3]))
     }
 }
 
@@ -215,33 +214,33 @@ impl From<&Location> for LocationJson {
     fn from(m: &Location) -> Self {
         Self {
             message_type: "location",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            status: m.status.into(),
-            direction: m.direction.degrees(),
-            speed_horizontal: m.speed_horizontal.metres_per_second().map(|v| {
+            protocol_version: Some(m.protocol_version().code() as i64),
+            status: m.status().into(),
+            direction: m.direction().degrees(),
+            speed_horizontal: m.speed_horizontal().metres_per_second().map(|v| {
                 // 63.75 m/s has two wire forms: multiplier 0 / raw 255 (what
                 // the encoder writes for 63.75) and multiplier 1 / raw 0 (what it
                 // writes for 63.75 < v < 64.125). The second is written as the
                 // next binary32 above 63.75 so that it re-encodes to itself.
-                if m.speed_horizontal == HorizontalSpeed::from_raw(0, true) {
+                if m.speed_horizontal() == HorizontalSpeed::from_raw(0, true) {
                     f32::from_bits(v.to_bits() + 1)
                 } else {
                     v
                 }
             }),
-            speed_vertical: m.speed_vertical.metres_per_second(),
-            latitude: m.latitude.degrees(),
-            longitude: m.longitude.degrees(),
-            altitude_baro: m.altitude_baro.metres(),
-            altitude_geo: m.altitude_geo.metres(),
-            height_type: m.height_type.into(),
-            height: m.height.metres(),
-            horiz_accuracy: m.horiz_accuracy.into(),
-            vert_accuracy: m.vert_accuracy.into(),
-            baro_accuracy: m.baro_accuracy.into(),
-            speed_accuracy: m.speed_accuracy.into(),
-            ts_accuracy: m.ts_accuracy.into(),
-            timestamp: m.timestamp.seconds(),
+            speed_vertical: m.speed_vertical().metres_per_second(),
+            latitude: m.latitude().degrees(),
+            longitude: m.longitude().degrees(),
+            altitude_baro: m.altitude_baro().metres(),
+            altitude_geo: m.altitude_geo().metres(),
+            height_type: m.height_type().into(),
+            height: m.height().metres(),
+            horiz_accuracy: m.horiz_accuracy().into(),
+            vert_accuracy: m.vert_accuracy().into(),
+            baro_accuracy: m.baro_accuracy().into(),
+            speed_accuracy: m.speed_accuracy().into(),
+            ts_accuracy: m.ts_accuracy().into(),
+            timestamp: m.timestamp().seconds(),
         }
     }
 }
@@ -253,30 +252,29 @@ fn altitude(field: &'static str, v: Option<f32>) -> Result<Altitude, EncodeError
 impl TryFrom<&LocationJson> for Location {
     type Error = EncodeError;
     fn try_from(j: &LocationJson) -> Result<Self, EncodeError> {
-        Ok(Location {
-            protocol_version: version(j.protocol_version)?,
-            status: (&j.status).try_into()?,
-            height_type: (&j.height_type).try_into()?,
-            direction: j.direction.map_or(Ok(Direction::UNKNOWN), Direction::from_degrees)?,
-            speed_horizontal: j
-                .speed_horizontal
-                .map_or(Ok(HorizontalSpeed::UNKNOWN), HorizontalSpeed::from_metres_per_second)?,
-            speed_vertical: j
-                .speed_vertical
-                .map_or(Ok(VerticalSpeed::UNKNOWN), VerticalSpeed::from_metres_per_second)?,
-            latitude: Angle::latitude("latitude", j.latitude)?,
-            longitude: Angle::longitude("longitude", j.longitude)?,
-            altitude_baro: altitude("altitude_baro", j.altitude_baro)?,
-            altitude_geo: altitude("altitude_geo", j.altitude_geo)?,
-            height: altitude("height", j.height)?,
-            horiz_accuracy: (&j.horiz_accuracy).try_into()?,
-            vert_accuracy: (&j.vert_accuracy).try_into()?,
-            baro_accuracy: VerticalAccuracy::try_from(&j.baro_accuracy).map_err(|e| rename(e, "baro_accuracy"))?,
-            speed_accuracy: (&j.speed_accuracy).try_into()?,
-            timestamp: j.timestamp.map_or(Ok(TenthsAfterHour::UNKNOWN), TenthsAfterHour::from_seconds)?,
-            ts_accuracy: (&j.ts_accuracy).try_into()?,
-            reserved: Default::default(),
-        })
+        Ok(Location::default()
+            .with_protocol_version(version(j.protocol_version)?)
+            .with_status((&j.status).try_into()?)
+            .with_height_type((&j.height_type).try_into()?)
+            .with_direction(j.direction.map_or(Ok(Direction::UNKNOWN), Direction::from_degrees)?)
+            .with_speed_horizontal(
+                j.speed_horizontal.map_or(Ok(HorizontalSpeed::UNKNOWN), HorizontalSpeed::from_metres_per_second)?,
+            )
+            .with_speed_vertical(
+                j.speed_vertical.map_or(Ok(VerticalSpeed::UNKNOWN), VerticalSpeed::from_metres_per_second)?,
+            )
+            .with_latitude(Angle::latitude("latitude", j.latitude)?)
+            .with_longitude(Angle::longitude("longitude", j.longitude)?)
+            .with_altitude_baro(altitude("altitude_baro", j.altitude_baro)?)
+            .with_altitude_geo(altitude("altitude_geo", j.altitude_geo)?)
+            .with_height(altitude("height", j.height)?)
+            .with_horiz_accuracy((&j.horiz_accuracy).try_into()?)
+            .with_vert_accuracy((&j.vert_accuracy).try_into()?)
+            .with_baro_accuracy(VerticalAccuracy::try_from(&j.baro_accuracy).map_err(|e| rename(e, "baro_accuracy"))?)
+            .with_speed_accuracy((&j.speed_accuracy).try_into()?)
+            .with_timestamp(j.timestamp.map_or(Ok(TenthsAfterHour::UNKNOWN), TenthsAfterHour::from_seconds)?)
+            .with_ts_accuracy((&j.ts_accuracy).try_into()?)
+            .with_reserved(Default::default()))
     }
 }
 
@@ -313,7 +311,7 @@ pub struct AuthenticationJson {
 
 impl From<&Authentication> for AuthenticationJson {
     fn from(m: &Authentication) -> Self {
-        let header = m.page.header();
+        let header = m.page().header();
         let (last_page_index, length, timestamp) = (
             header.map(|h| h.last_page_index as i64),
             header.map(|h| h.length as i64),
@@ -321,13 +319,13 @@ impl From<&Authentication> for AuthenticationJson {
         );
         Self {
             message_type: "authentication",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            auth_type: m.auth_type.into(),
-            data_page: m.page.number() as i64,
+            protocol_version: Some(m.protocol_version().code() as i64),
+            auth_type: m.auth_type().into(),
+            data_page: m.page().number() as i64,
             last_page_index,
             length,
             timestamp,
-            auth_data: hex(m.page.data()),
+            auth_data: hex(m.page().data()),
         }
     }
 }
@@ -347,11 +345,7 @@ impl TryFrom<&AuthenticationJson> for Authentication {
         } else {
             AuthPage::other(page_number, from_hex("auth_data", &j.auth_data)?)?
         };
-        Ok(Authentication {
-            protocol_version: version(j.protocol_version)?,
-            auth_type: (&j.auth_type).try_into()?,
-            page,
-        })
+        Ok(Authentication::new((&j.auth_type).try_into()?, page).with_protocol_version(version(j.protocol_version)?))
     }
 }
 
@@ -371,8 +365,8 @@ impl From<&SelfId> for SelfIdJson {
     fn from(m: &SelfId) -> Self {
         Self {
             message_type: "self_id",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            desc_type: m.desc_type.into(),
+            protocol_version: Some(m.protocol_version().code() as i64),
+            desc_type: m.desc_type().into(),
             desc: latin1(m.text()),
         }
     }
@@ -382,7 +376,7 @@ impl TryFrom<&SelfIdJson> for SelfId {
     type Error = EncodeError;
     fn try_from(j: &SelfIdJson) -> Result<Self, EncodeError> {
         let mut m = SelfId::from_text((&j.desc_type).try_into()?, &from_latin1("desc", &j.desc)?)?;
-        m.protocol_version = version(j.protocol_version)?;
+        m.set_protocol_version(version(j.protocol_version)?);
         Ok(m)
     }
 }
@@ -415,19 +409,19 @@ impl From<&System> for SystemJson {
     fn from(m: &System) -> Self {
         Self {
             message_type: "system",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            operator_location_type: m.operator_location_type.into(),
-            classification_type: m.classification_type.into(),
-            operator_latitude: m.operator_latitude.degrees(),
-            operator_longitude: m.operator_longitude.degrees(),
-            area_count: m.area_count as i64,
-            area_radius: m.area_radius.metres() as i64,
-            area_ceiling: m.area_ceiling.metres(),
-            area_floor: m.area_floor.metres(),
-            category_eu: m.category_eu.into(),
-            class_eu: m.class_eu.into(),
-            operator_altitude_geo: m.operator_altitude_geo.metres(),
-            timestamp: m.timestamp.0 as i64,
+            protocol_version: Some(m.protocol_version().code() as i64),
+            operator_location_type: m.operator_location_type().into(),
+            classification_type: m.classification_type().into(),
+            operator_latitude: m.operator_latitude().degrees(),
+            operator_longitude: m.operator_longitude().degrees(),
+            area_count: m.area_count() as i64,
+            area_radius: m.area_radius().metres() as i64,
+            area_ceiling: m.area_ceiling().metres(),
+            area_floor: m.area_floor().metres(),
+            category_eu: m.category_eu().into(),
+            class_eu: m.class_eu().into(),
+            operator_altitude_geo: m.operator_altitude_geo().metres(),
+            timestamp: m.timestamp().0 as i64,
         }
     }
 }
@@ -435,22 +429,20 @@ impl From<&System> for SystemJson {
 impl TryFrom<&SystemJson> for System {
     type Error = EncodeError;
     fn try_from(j: &SystemJson) -> Result<Self, EncodeError> {
-        Ok(System {
-            protocol_version: version(j.protocol_version)?,
-            operator_location_type: (&j.operator_location_type).try_into()?,
-            classification_type: (&j.classification_type).try_into()?,
-            operator_latitude: Angle::latitude("operator_latitude", j.operator_latitude)?,
-            operator_longitude: Angle::longitude("operator_longitude", j.operator_longitude)?,
-            area_count: int_in("area_count", j.area_count, u16::MAX as i64)?,
-            area_radius: AreaRadius::from_metres(int_in("area_radius", j.area_radius, u32::MAX as i64)?)?,
-            area_ceiling: altitude("area_ceiling", j.area_ceiling)?,
-            area_floor: altitude("area_floor", j.area_floor)?,
-            category_eu: (&j.category_eu).try_into()?,
-            class_eu: (&j.class_eu).try_into()?,
-            operator_altitude_geo: altitude("operator_altitude_geo", j.operator_altitude_geo)?,
-            timestamp: Since2019(int_in("timestamp", j.timestamp, u32::MAX as i64)?),
-            reserved: (0, 0),
-        })
+        Ok(System::default()
+            .with_protocol_version(version(j.protocol_version)?)
+            .with_operator_location_type((&j.operator_location_type).try_into()?)
+            .with_classification_type((&j.classification_type).try_into()?)
+            .with_operator_latitude(Angle::latitude("operator_latitude", j.operator_latitude)?)
+            .with_operator_longitude(Angle::longitude("operator_longitude", j.operator_longitude)?)
+            .with_area_count(int_in("area_count", j.area_count, u16::MAX as i64)?)
+            .with_area_radius(AreaRadius::from_metres(int_in("area_radius", j.area_radius, u32::MAX as i64)?)?)
+            .with_area_ceiling(altitude("area_ceiling", j.area_ceiling)?)
+            .with_area_floor(altitude("area_floor", j.area_floor)?)
+            .with_category_eu((&j.category_eu).try_into()?)
+            .with_class_eu((&j.class_eu).try_into()?)
+            .with_operator_altitude_geo(altitude("operator_altitude_geo", j.operator_altitude_geo)?)
+            .with_timestamp(Since2019(int_in("timestamp", j.timestamp, u32::MAX as i64)?)))
     }
 }
 
@@ -470,8 +462,8 @@ impl From<&OperatorId> for OperatorIdJson {
     fn from(m: &OperatorId) -> Self {
         Self {
             message_type: "operator_id",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            operator_id_type: m.operator_id_type.into(),
+            protocol_version: Some(m.protocol_version().code() as i64),
+            operator_id_type: m.operator_id_type().into(),
             operator_id: latin1(m.text()),
         }
     }
@@ -482,7 +474,7 @@ impl TryFrom<&OperatorIdJson> for OperatorId {
     fn try_from(j: &OperatorIdJson) -> Result<Self, EncodeError> {
         let mut m =
             OperatorId::from_text((&j.operator_id_type).try_into()?, &from_latin1("operator_id", &j.operator_id)?)?;
-        m.protocol_version = version(j.protocol_version)?;
+        m.set_protocol_version(version(j.protocol_version)?);
         Ok(m)
     }
 }
@@ -501,8 +493,8 @@ impl From<&ReservedMessage> for ReservedJson {
     fn from(m: &ReservedMessage) -> Self {
         Self {
             message_type: m.message_type(),
-            protocol_version: Some(m.protocol_version.code() as i64),
-            payload: hex(&m.payload),
+            protocol_version: Some(m.protocol_version().code() as i64),
+            payload: hex(m.payload()),
         }
     }
 }
@@ -536,9 +528,9 @@ impl From<&Extension> for ExtensionJson {
     fn from(m: &Extension) -> Self {
         Self {
             message_type: "unmac_extension",
-            protocol_version: Some(m.protocol_version.code() as i64),
-            carriage: m.carriage,
-            body: m.body,
+            protocol_version: Some(m.protocol_version().code() as i64),
+            carriage: m.carriage(),
+            body: m.body(),
         }
     }
 }
@@ -546,7 +538,7 @@ impl From<&Extension> for ExtensionJson {
 impl TryFrom<&ExtensionJson> for Extension {
     type Error = EncodeError;
     fn try_from(j: &ExtensionJson) -> Result<Self, EncodeError> {
-        Ok(Extension { carriage: j.carriage, protocol_version: version(j.protocol_version)?, body: j.body })
+        Ok(Extension::new(j.carriage, j.body).with_protocol_version(version(j.protocol_version)?))
     }
 }
 

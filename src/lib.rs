@@ -55,12 +55,12 @@ pub use auth::{AuthPage, Authentication, FirstPageHeader};
 pub use basic_id::{BasicId, UasId};
 pub use enums::*;
 pub use error::{DecodeError, EncodeError, ExtensionRule, PackError};
-pub use location::Location;
+pub use location::{Location, LocationReserved};
 pub use message::{Message, MessageType, Payload, ReservedMessage, decode};
 pub use operator_id::OperatorId;
 pub use pack::{MessagePack, PackMode};
 pub use self_id::SelfId;
-pub use system::System;
+pub use system::{System, SystemReserved};
 pub use units::*;
 
 /// Size of every Remote ID message on the wire, in bytes.

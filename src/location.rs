@@ -22,10 +22,12 @@
 //! | 23 | 7–4 / 3–0 | reserved / `ts_accuracy` |
 //! | 24 | | reserved |
 
-use crate::wire::{self, Bytes, FieldSpec};
+use crate::wire::{
+    self, Bytes, FieldSpec, get_bits, get_flag, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16, put_u32,
+};
 use crate::{
-    Altitude, Angle, DecodeError, Direction, HeightType, HorizontalAccuracy, HorizontalSpeed, ProtocolVersion,
-    SpeedAccuracy, Status, TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+    Altitude, Angle, DecodeError, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed,
+    ProtocolVersion, SpeedAccuracy, Status, TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
 };
 
 /// Field table (see `spec/fields.csv`).
@@ -88,125 +90,241 @@ pub const MESSAGE_TYPE: u8 = 0x1;
 /// Reserved bits of a Location message: zero when sent, kept when received.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct LocationReserved {
+    flag: bool,
+    nibble: u8,
+    byte: u8,
+}
+
+impl LocationReserved {
+    /// The reserved bits: byte 1 bit 3, byte 23 bits 4–7 (`nibble` ≤ 15), byte 24.
+    pub const fn new(flag: bool, nibble: u8, byte: u8) -> Result<Self, EncodeError> {
+        if nibble > 0x0F {
+            return Err(EncodeError::OutOfRange {
+                field: field::RESERVED_23.name,
+                value: nibble as f64,
+                min: 0.0,
+                max: 15.0,
+                unknown: None,
+            });
+        }
+        Ok(Self { flag, nibble, byte })
+    }
+
     /// Byte 1 bit 3.
-    pub flag: bool,
-    /// Byte 23 bits 4–7.
-    pub nibble: u8,
+    pub const fn flag(self) -> bool {
+        self.flag
+    }
+
+    /// Byte 23 bits 4–7 (0–15).
+    pub const fn nibble(self) -> u8 {
+        self.nibble
+    }
+
     /// Byte 24.
-    pub byte: u8,
+    pub const fn byte(self) -> u8 {
+        self.byte
+    }
+
+    /// True when every reserved bit is zero, as a sender must leave them.
+    pub const fn is_zero(self) -> bool {
+        !self.flag && self.nibble == 0 && self.byte == 0
+    }
 }
 
 /// A decoded or built Location/Vector message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Location {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Operational status.
-    pub status: Status,
-    /// What `height` is measured from.
-    pub height_type: HeightType,
-    /// Direction of travel over ground (with the E/W bit).
-    pub direction: Direction,
-    /// Ground speed (with the multiplier bit).
-    pub speed_horizontal: HorizontalSpeed,
-    /// Vertical speed, up positive.
-    pub speed_vertical: VerticalSpeed,
-    /// Latitude.
-    pub latitude: Angle,
-    /// Longitude.
-    pub longitude: Angle,
-    /// Barometric pressure altitude.
-    pub altitude_baro: Altitude,
-    /// Geodetic (WGS-84 HAE) altitude.
-    pub altitude_geo: Altitude,
-    /// Height above take-off or ground.
-    pub height: Altitude,
-    /// Horizontal accuracy class.
-    pub horiz_accuracy: HorizontalAccuracy,
-    /// Geodetic altitude accuracy class.
-    pub vert_accuracy: VerticalAccuracy,
-    /// Barometric altitude accuracy class.
-    pub baro_accuracy: VerticalAccuracy,
-    /// Speed accuracy class.
-    pub speed_accuracy: SpeedAccuracy,
-    /// Time of the fix, after the full hour.
-    pub timestamp: TenthsAfterHour,
-    /// Timestamp accuracy class.
-    pub ts_accuracy: TimestampAccuracy,
-    /// Reserved bits.
-    pub reserved: LocationReserved,
+///
+/// The value is its 25-byte wire image: decoding checks the type nibble and
+/// copies the bytes, encoding copies them back, and each field is read or
+/// written through its accessor (a few shifts and masks, inlined). Every
+/// field of a decoded message is kept, reserved bits included. Build one with
+/// [`Location::default`] and the `with_*` methods.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Location(Bytes);
+
+impl Default for Location {
+    /// Protocol version 2, every field zero on the wire.
+    fn default() -> Self {
+        Self::EMPTY
+    }
 }
 
 impl Location {
+    /// Protocol version 2, every other byte zero.
+    pub const EMPTY: Self = {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        Self(b)
+    };
+
     /// Decodes a Location message. Only the type nibble is checked (as the
     /// reference does): every value of every field is kept.
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self::decode_unchecked(bytes))
+        Ok(Self(*bytes))
     }
 
-    #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Self {
-        use wire::{get_bits, get_flag, get_u8, get_u16, get_u32};
-        Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            status: Status::from_wire(get_bits(b, field::STATUS)),
-            height_type: HeightType::from_wire(get_bits(b, field::HEIGHT_TYPE)),
-            direction: Direction::from_raw(get_u8(b, field::DIRECTION), get_flag(b, field::EW_DIRECTION)),
-            speed_horizontal: HorizontalSpeed::from_raw(
-                get_u8(b, field::SPEED_HORIZONTAL),
-                get_flag(b, field::SPEED_MULT),
-            ),
-            speed_vertical: VerticalSpeed::from_raw(get_u8(b, field::SPEED_VERTICAL) as i8),
-            latitude: Angle::from_raw(get_u32(b, field::LATITUDE) as i32),
-            longitude: Angle::from_raw(get_u32(b, field::LONGITUDE) as i32),
-            altitude_baro: Altitude::from_raw(get_u16(b, field::ALTITUDE_BARO)),
-            altitude_geo: Altitude::from_raw(get_u16(b, field::ALTITUDE_GEO)),
-            height: Altitude::from_raw(get_u16(b, field::HEIGHT)),
-            horiz_accuracy: HorizontalAccuracy::from_wire(get_bits(b, field::HORIZ_ACCURACY)),
-            vert_accuracy: VerticalAccuracy::from_wire(get_bits(b, field::VERT_ACCURACY)),
-            baro_accuracy: VerticalAccuracy::from_wire(get_bits(b, field::BARO_ACCURACY)),
-            speed_accuracy: SpeedAccuracy::from_wire(get_bits(b, field::SPEED_ACCURACY)),
-            timestamp: TenthsAfterHour::from_raw(get_u16(b, field::TIMESTAMP)),
-            ts_accuracy: TimestampAccuracy::from_wire(get_bits(b, field::TS_ACCURACY)),
-            reserved: LocationReserved {
-                flag: get_flag(b, field::RESERVED_1),
-                nibble: get_bits(b, field::RESERVED_23),
-                byte: get_u8(b, field::RESERVED_24),
-            },
-        }
+    #[inline(always)]
+    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
     }
 
     /// Encodes the message.
-    #[inline]
-    pub fn encode(&self) -> Bytes {
-        use wire::{put_u16, put_u32};
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        // Byte 1 in one store: status, reserved, height type, E/W, multiplier.
-        b[field::STATUS.byte] = (self.status.code() << field::STATUS.bit)
-            | ((self.reserved.flag as u8) << field::RESERVED_1.bit)
-            | (self.height_type.code() << field::HEIGHT_TYPE.bit)
-            | ((self.direction.west() as u8) << field::EW_DIRECTION.bit)
-            | ((self.speed_horizontal.multiplier() as u8) << field::SPEED_MULT.bit);
-        b[field::DIRECTION.byte] = self.direction.raw();
-        b[field::SPEED_HORIZONTAL.byte] = self.speed_horizontal.raw();
-        b[field::SPEED_VERTICAL.byte] = self.speed_vertical.raw() as u8;
-        put_u32(&mut b, field::LATITUDE, self.latitude.raw() as u32);
-        put_u32(&mut b, field::LONGITUDE, self.longitude.raw() as u32);
-        put_u16(&mut b, field::ALTITUDE_BARO, self.altitude_baro.raw());
-        put_u16(&mut b, field::ALTITUDE_GEO, self.altitude_geo.raw());
-        put_u16(&mut b, field::HEIGHT, self.height.raw());
-        b[field::HORIZ_ACCURACY.byte] =
-            (self.vert_accuracy.code() << field::VERT_ACCURACY.bit) | self.horiz_accuracy.code();
-        b[field::SPEED_ACCURACY.byte] =
-            (self.baro_accuracy.code() << field::BARO_ACCURACY.bit) | self.speed_accuracy.code();
-        put_u16(&mut b, field::TIMESTAMP, self.timestamp.raw());
-        b[field::TS_ACCURACY.byte] =
-            ((self.reserved.nibble & 0x0F) << field::RESERVED_23.bit) | self.ts_accuracy.code();
-        b[field::RESERVED_24.byte] = self.reserved.byte;
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    code_field! {
+        /// Operational status.
+        status / set_status / with_status: Status = field::STATUS
+    }
+
+    code_field! {
+        /// What `height` is measured from.
+        height_type / set_height_type / with_height_type: HeightType = field::HEIGHT_TYPE
+    }
+
+    wire_field! {
+        /// Direction of travel over ground (with the E/W bit).
+        direction / set_direction / with_direction: Direction,
+        read |b| Direction::from_raw(get_u8(b, field::DIRECTION), get_flag(b, field::EW_DIRECTION)),
+        write |b, v| {
+            put_bits(b, field::EW_DIRECTION, v.west() as u8);
+            put_u8(b, field::DIRECTION, v.raw());
+        }
+    }
+
+    wire_field! {
+        /// Ground speed (with the multiplier bit).
+        speed_horizontal / set_speed_horizontal / with_speed_horizontal: HorizontalSpeed,
+        read |b| HorizontalSpeed::from_raw(get_u8(b, field::SPEED_HORIZONTAL), get_flag(b, field::SPEED_MULT)),
+        write |b, v| {
+            put_bits(b, field::SPEED_MULT, v.multiplier() as u8);
+            put_u8(b, field::SPEED_HORIZONTAL, v.raw());
+        }
+    }
+
+    wire_field! {
+        /// Vertical speed, up positive.
+        speed_vertical / set_speed_vertical / with_speed_vertical: VerticalSpeed,
+        read |b| VerticalSpeed::from_raw(get_u8(b, field::SPEED_VERTICAL) as i8),
+        write |b, v| put_u8(b, field::SPEED_VERTICAL, v.raw() as u8)
+    }
+
+    wire_field! {
+        /// Latitude.
+        latitude / set_latitude / with_latitude: Angle,
+        read |b| Angle::from_raw(get_u32(b, field::LATITUDE) as i32),
+        write |b, v| put_u32(b, field::LATITUDE, v.raw() as u32)
+    }
+
+    wire_field! {
+        /// Longitude.
+        longitude / set_longitude / with_longitude: Angle,
+        read |b| Angle::from_raw(get_u32(b, field::LONGITUDE) as i32),
+        write |b, v| put_u32(b, field::LONGITUDE, v.raw() as u32)
+    }
+
+    wire_field! {
+        /// Barometric pressure altitude.
+        altitude_baro / set_altitude_baro / with_altitude_baro: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::ALTITUDE_BARO)),
+        write |b, v| put_u16(b, field::ALTITUDE_BARO, v.raw())
+    }
+
+    wire_field! {
+        /// Geodetic (WGS-84 HAE) altitude.
+        altitude_geo / set_altitude_geo / with_altitude_geo: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::ALTITUDE_GEO)),
+        write |b, v| put_u16(b, field::ALTITUDE_GEO, v.raw())
+    }
+
+    wire_field! {
+        /// Height above take-off or ground.
+        height / set_height / with_height: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::HEIGHT)),
+        write |b, v| put_u16(b, field::HEIGHT, v.raw())
+    }
+
+    code_field! {
+        /// Horizontal accuracy class.
+        horiz_accuracy / set_horiz_accuracy / with_horiz_accuracy: HorizontalAccuracy = field::HORIZ_ACCURACY
+    }
+
+    code_field! {
+        /// Geodetic altitude accuracy class.
+        vert_accuracy / set_vert_accuracy / with_vert_accuracy: VerticalAccuracy = field::VERT_ACCURACY
+    }
+
+    code_field! {
+        /// Barometric altitude accuracy class.
+        baro_accuracy / set_baro_accuracy / with_baro_accuracy: VerticalAccuracy = field::BARO_ACCURACY
+    }
+
+    code_field! {
+        /// Speed accuracy class.
+        speed_accuracy / set_speed_accuracy / with_speed_accuracy: SpeedAccuracy = field::SPEED_ACCURACY
+    }
+
+    wire_field! {
+        /// Time of the fix, after the full hour.
+        timestamp / set_timestamp / with_timestamp: TenthsAfterHour,
+        read |b| TenthsAfterHour::from_raw(get_u16(b, field::TIMESTAMP)),
+        write |b, v| put_u16(b, field::TIMESTAMP, v.raw())
+    }
+
+    code_field! {
+        /// Timestamp accuracy class.
+        ts_accuracy / set_ts_accuracy / with_ts_accuracy: TimestampAccuracy = field::TS_ACCURACY
+    }
+
+    wire_field! {
+        /// Reserved bits.
+        reserved / set_reserved / with_reserved: LocationReserved,
+        read |b| LocationReserved {
+            flag: get_flag(b, field::RESERVED_1),
+            nibble: get_bits(b, field::RESERVED_23),
+            byte: get_u8(b, field::RESERVED_24),
+        },
+        write |b, v| {
+            put_bits(b, field::RESERVED_1, v.flag as u8);
+            put_bits(b, field::RESERVED_23, v.nibble);
+            put_u8(b, field::RESERVED_24, v.byte);
+        }
+    }
+}
+
+impl core::fmt::Debug for Location {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Location")
+            .field("protocol_version", &self.protocol_version())
+            .field("status", &self.status())
+            .field("height_type", &self.height_type())
+            .field("direction", &self.direction())
+            .field("speed_horizontal", &self.speed_horizontal())
+            .field("speed_vertical", &self.speed_vertical())
+            .field("latitude", &self.latitude())
+            .field("longitude", &self.longitude())
+            .field("altitude_baro", &self.altitude_baro())
+            .field("altitude_geo", &self.altitude_geo())
+            .field("height", &self.height())
+            .field("horiz_accuracy", &self.horiz_accuracy())
+            .field("vert_accuracy", &self.vert_accuracy())
+            .field("baro_accuracy", &self.baro_accuracy())
+            .field("speed_accuracy", &self.speed_accuracy())
+            .field("timestamp", &self.timestamp())
+            .field("ts_accuracy", &self.ts_accuracy())
+            .field("reserved", &self.reserved())
+            .finish()
     }
 }
 
@@ -217,20 +335,18 @@ mod tests {
 
     #[test]
     fn unknown_values_are_typed() {
-        let m = Location {
-            direction: Direction::UNKNOWN,
-            speed_horizontal: HorizontalSpeed::UNKNOWN,
-            speed_vertical: VerticalSpeed::UNKNOWN,
-            altitude_geo: Altitude::UNKNOWN,
-            timestamp: TenthsAfterHour::UNKNOWN,
-            ..Default::default()
-        };
+        let m = Location::default()
+            .with_direction(Direction::UNKNOWN)
+            .with_speed_horizontal(HorizontalSpeed::UNKNOWN)
+            .with_speed_vertical(VerticalSpeed::UNKNOWN)
+            .with_altitude_geo(Altitude::UNKNOWN)
+            .with_timestamp(TenthsAfterHour::UNKNOWN);
         let back = Location::decode(&m.encode()).unwrap();
-        assert_eq!(back.direction.degrees(), None);
-        assert_eq!(back.speed_horizontal.metres_per_second(), None);
-        assert_eq!(back.speed_vertical.metres_per_second(), None);
-        assert_eq!(back.altitude_geo.metres(), None);
-        assert_eq!(back.timestamp.seconds(), None);
+        assert_eq!(back.direction().degrees(), None);
+        assert_eq!(back.speed_horizontal().metres_per_second(), None);
+        assert_eq!(back.speed_vertical().metres_per_second(), None);
+        assert_eq!(back.altitude_geo().metres(), None);
+        assert_eq!(back.timestamp().seconds(), None);
         assert_eq!(back, m);
     }
 
@@ -241,11 +357,50 @@ mod tests {
         assert_eq!(Location::decode(&b), Err(DecodeError::WrongType { expected: 1, actual: 0 }));
     }
 
+    #[test]
+    fn reserved_bits_are_bounded() {
+        assert!(LocationReserved::new(true, 15, 255).is_ok());
+        assert!(matches!(
+            LocationReserved::new(false, 16, 0),
+            Err(EncodeError::OutOfRange { field: "reserved_23", max: 15.0, .. })
+        ));
+    }
+
+    fn location(mut b: Bytes) -> Location {
+        b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
+        Location::decode(&b).unwrap()
+    }
+
     proptest! {
         #[test]
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
             b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
             prop_assert_eq!(Location::decode(&b).unwrap().encode(), b);
+        }
+
+        /// Each setter writes its field's bits (the field table's) and no others.
+        #[test]
+        fn setters_write_only_their_bits(a in proptest::array::uniform25(any::<u8>()), d in proptest::array::uniform25(any::<u8>())) {
+            let (a, d) = (location(a), location(d));
+            use field::*;
+            assert_setter!(a, d, protocol_version / set_protocol_version, [PROTOCOL_VERSION]);
+            assert_setter!(a, d, status / set_status, [STATUS]);
+            assert_setter!(a, d, height_type / set_height_type, [HEIGHT_TYPE]);
+            assert_setter!(a, d, direction / set_direction, [DIRECTION, EW_DIRECTION]);
+            assert_setter!(a, d, speed_horizontal / set_speed_horizontal, [SPEED_HORIZONTAL, SPEED_MULT]);
+            assert_setter!(a, d, speed_vertical / set_speed_vertical, [SPEED_VERTICAL]);
+            assert_setter!(a, d, latitude / set_latitude, [LATITUDE]);
+            assert_setter!(a, d, longitude / set_longitude, [LONGITUDE]);
+            assert_setter!(a, d, altitude_baro / set_altitude_baro, [ALTITUDE_BARO]);
+            assert_setter!(a, d, altitude_geo / set_altitude_geo, [ALTITUDE_GEO]);
+            assert_setter!(a, d, height / set_height, [HEIGHT]);
+            assert_setter!(a, d, horiz_accuracy / set_horiz_accuracy, [HORIZ_ACCURACY]);
+            assert_setter!(a, d, vert_accuracy / set_vert_accuracy, [VERT_ACCURACY]);
+            assert_setter!(a, d, baro_accuracy / set_baro_accuracy, [BARO_ACCURACY]);
+            assert_setter!(a, d, speed_accuracy / set_speed_accuracy, [SPEED_ACCURACY]);
+            assert_setter!(a, d, timestamp / set_timestamp, [TIMESTAMP]);
+            assert_setter!(a, d, ts_accuracy / set_ts_accuracy, [TS_ACCURACY]);
+            assert_setter!(a, d, reserved / set_reserved, [RESERVED_1, RESERVED_23, RESERVED_24]);
         }
     }
 }

@@ -99,3 +99,79 @@ macro_rules! code_enum {
 
     };
 }
+
+/// Getter, setter and builder of one field of a message held as its wire
+/// image (`struct M(Bytes)`): `$get(&self)` reads the field from the bytes,
+/// `$set(&mut self, value)` writes only that field's bits, `$with(self, value)`
+/// is the builder form. Every value of the field's type is valid, so neither
+/// can fail: ranges are checked when the value is built.
+macro_rules! wire_field {
+    (
+        $(#[$meta:meta])*
+        $get:ident / $set:ident / $with:ident : $ty:ty,
+        read |$b:ident| $read:expr,
+        write |$bw:ident, $v:ident| $write:expr
+    ) => {
+        $(#[$meta])*
+        #[inline(always)]
+        pub const fn $get(&self) -> $ty {
+            let $b = &self.0;
+            $read
+        }
+
+        #[doc = concat!("Sets [`Self::", stringify!($get), "`], leaving every other bit unchanged.")]
+        #[inline(always)]
+        pub fn $set(&mut self, $v: $ty) {
+            let $bw = &mut self.0;
+            $write
+        }
+
+        #[doc = concat!("This message with [`Self::", stringify!($get), "`] set.")]
+        #[inline(always)]
+        #[must_use]
+        pub fn $with(mut self, value: $ty) -> Self {
+            self.$set(value);
+            self
+        }
+    };
+}
+
+/// `wire_field!` for a `code_enum!` field of a few bits.
+macro_rules! code_field {
+    ($(#[$meta:meta])* $get:ident / $set:ident / $with:ident : $ty:ty = $field:expr) => {
+        wire_field! {
+            $(#[$meta])*
+            $get / $set / $with : $ty,
+            read |b| <$ty>::from_wire($crate::wire::get_bits(b, $field)),
+            write |b, v| $crate::wire::put_bits(b, $field, v.code())
+        }
+    };
+}
+
+/// The protocol version accessors every message shares.
+macro_rules! protocol_version_field {
+    () => {
+        wire_field! {
+            /// Protocol version nibble (byte 0, bits 0–3).
+            protocol_version / set_protocol_version / with_protocol_version : $crate::ProtocolVersion,
+            read |b| $crate::ProtocolVersion::from_wire(b[0]),
+            write |b, v| $crate::wire::put_bits(b, $crate::wire::PROTOCOL_VERSION, v.code())
+        }
+    };
+}
+
+/// Test support: `$set` given the value `$get` reads from `$donor` turns
+/// `$base` into `$base` with exactly the bits of `$fields` taken from
+/// `$donor`, and `$get` then reads that value.
+#[cfg(test)]
+macro_rules! assert_setter {
+    ($base:expr, $donor:expr, $get:ident / $set:ident, [$($field:expr),+ $(,)?]) => {{
+        let (base, donor) = ($base, $donor);
+        let mut m = base;
+        m.$set(donor.$get());
+        let mut expected = base.encode();
+        $( $crate::wire::copy_field(&mut expected, &donor.encode(), $field); )+
+        assert_eq!(m.encode(), expected, "{} writes only {:?}", stringify!($set), [$($field.name),+]);
+        assert_eq!(m.$get(), donor.$get(), "{} reads back", stringify!($get));
+    }};
+}

@@ -70,15 +70,9 @@ impl MessageType {
     }
 }
 
-/// A message of a reserved type (0x6–0xE), kept whole.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct ReservedMessage {
-    message_type: u8,
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Bytes 1–24.
-    pub payload: [u8; 24],
-}
+/// A message of a reserved type (0x6–0xE), kept whole: its 25 bytes.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ReservedMessage(Bytes);
 
 impl ReservedMessage {
     /// A reserved message; `message_type` must be 0x6–0xE.
@@ -96,25 +90,45 @@ impl ReservedMessage {
                 unknown: None,
             });
         }
-        Ok(Self { message_type, protocol_version, payload })
+        let mut b = [0u8; 25];
+        b[0] = wire::header(message_type, protocol_version);
+        b[1..].copy_from_slice(&payload);
+        Ok(Self(b))
     }
 
     /// The type nibble, 0x6–0xE.
     pub const fn message_type(&self) -> u8 {
-        self.message_type
+        self.0[0] >> 4
     }
 
-    fn decode_unchecked(b: &Bytes) -> Self {
-        let mut payload = [0u8; 24];
-        payload.copy_from_slice(&b[1..]);
-        Self { message_type: b[0] >> 4, protocol_version: ProtocolVersion::from_wire(b[0]), payload }
+    protocol_version_field!();
+
+    /// Bytes 1–24.
+    pub fn payload(&self) -> &[u8; 24] {
+        match self.0.last_chunk::<24>() {
+            Some(payload) => payload,
+            None => &[0; 24], // unreachable: 24 of 25 bytes
+        }
     }
 
-    fn encode(&self) -> Bytes {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(self.message_type, self.protocol_version);
-        b[1..].copy_from_slice(&self.payload);
-        b
+    #[inline(always)]
+    const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
+    }
+
+    #[inline(always)]
+    const fn encode(&self) -> Bytes {
+        self.0
+    }
+}
+
+impl core::fmt::Debug for ReservedMessage {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("ReservedMessage")
+            .field("message_type", &self.message_type())
+            .field("protocol_version", &self.protocol_version())
+            .field("payload", self.payload())
+            .finish()
     }
 }
 
@@ -209,8 +223,8 @@ impl Message {
             Self::SelfId(_) => MessageType::SelfId,
             Self::System(_) => MessageType::System,
             Self::OperatorId(_) => MessageType::OperatorId,
-            Self::Reserved(m) => MessageType::Reserved(m.message_type),
-            Self::Extension(m) => match m.carriage {
+            Self::Reserved(m) => MessageType::Reserved(m.message_type()),
+            Self::Extension(m) => match m.carriage() {
                 Carriage::SelfId => MessageType::SelfId,
                 Carriage::Native => MessageType::Reserved(crate::extension::NATIVE_MESSAGE_TYPE),
             },
@@ -220,14 +234,14 @@ impl Message {
     /// The message's protocol version.
     pub const fn protocol_version(&self) -> ProtocolVersion {
         match self {
-            Self::BasicId(m) => m.protocol_version,
-            Self::Location(m) => m.protocol_version,
-            Self::Authentication(m) => m.protocol_version,
-            Self::SelfId(m) => m.protocol_version,
-            Self::System(m) => m.protocol_version,
-            Self::OperatorId(m) => m.protocol_version,
-            Self::Reserved(m) => m.protocol_version,
-            Self::Extension(m) => m.protocol_version,
+            Self::BasicId(m) => m.protocol_version(),
+            Self::Location(m) => m.protocol_version(),
+            Self::Authentication(m) => m.protocol_version(),
+            Self::SelfId(m) => m.protocol_version(),
+            Self::System(m) => m.protocol_version(),
+            Self::OperatorId(m) => m.protocol_version(),
+            Self::Reserved(m) => m.protocol_version(),
+            Self::Extension(m) => m.protocol_version(),
         }
     }
 }

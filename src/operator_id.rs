@@ -25,61 +25,93 @@ pub mod field {
 /// Message type code.
 pub const MESSAGE_TYPE: u8 = 0x5;
 
-/// A decoded or built Operator ID message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct OperatorId {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Operator ID type.
-    pub operator_id_type: OperatorIdType,
-    /// The 20 ID bytes as sent (text up to the first NUL).
-    pub operator_id: [u8; 20],
-    /// Reserved bytes 22–24 (zero when sent; kept when received).
-    pub reserved: [u8; 3],
+/// A decoded or built Operator ID message: its 25-byte wire image, read and
+/// written through typed accessors (see [`crate::Location`]).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct OperatorId(Bytes);
+
+impl Default for OperatorId {
+    /// Protocol version 2, every field zero on the wire.
+    fn default() -> Self {
+        Self::EMPTY
+    }
 }
 
 impl OperatorId {
+    /// Protocol version 2, every other byte zero.
+    pub const EMPTY: Self = {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        Self(b)
+    };
+
     /// An Operator ID from text, as `strncpy` (at most 20 bytes).
     pub fn from_text(operator_id_type: OperatorIdType, text: &[u8]) -> Result<Self, EncodeError> {
-        Ok(Self {
-            protocol_version: ProtocolVersion::default(),
-            operator_id_type,
-            operator_id: wire::text_slot("operator_id", text)?,
-            reserved: [0; 3],
-        })
+        Ok(Self::EMPTY.with_operator_id_type(operator_id_type).with_operator_id(wire::text_slot("operator_id", text)?))
     }
 
     /// The ID text (bytes before the first NUL).
     pub fn text(&self) -> &[u8] {
-        wire::until_nul(&self.operator_id)
+        let f = field::OPERATOR_ID;
+        wire::until_nul(&self.0[f.byte..f.byte + f.len()])
     }
 
     /// Decodes an Operator ID message.
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self::decode_unchecked(bytes))
+        Ok(Self(*bytes))
     }
 
-    #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Self {
-        Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            operator_id_type: OperatorIdType::from_wire(wire::get_u8(b, field::OPERATOR_ID_TYPE)),
-            operator_id: wire::get_array(b, field::OPERATOR_ID),
-            reserved: wire::get_array(b, field::RESERVED),
-        }
+    #[inline(always)]
+    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
     }
 
     /// Encodes the message.
-    #[inline]
-    pub fn encode(&self) -> Bytes {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        wire::put_u8(&mut b, field::OPERATOR_ID_TYPE, self.operator_id_type.code());
-        wire::put_array(&mut b, field::OPERATOR_ID, &self.operator_id);
-        wire::put_array(&mut b, field::RESERVED, &self.reserved);
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    wire_field! {
+        /// Operator ID type.
+        operator_id_type / set_operator_id_type / with_operator_id_type: OperatorIdType,
+        read |b| OperatorIdType::from_wire(wire::get_u8(b, field::OPERATOR_ID_TYPE)),
+        write |b, v| wire::put_u8(b, field::OPERATOR_ID_TYPE, v.code())
+    }
+
+    wire_field! {
+        /// The 20 ID bytes as sent (text up to the first NUL).
+        operator_id / set_operator_id / with_operator_id: [u8; 20],
+        read |b| wire::get_array(b, field::OPERATOR_ID),
+        write |b, v| wire::put_array(b, field::OPERATOR_ID, &v)
+    }
+
+    wire_field! {
+        /// Reserved bytes 22–24 (zero when sent; kept when received).
+        reserved / set_reserved / with_reserved: [u8; 3],
+        read |b| wire::get_array(b, field::RESERVED),
+        write |b, v| wire::put_array(b, field::RESERVED, &v)
+    }
+}
+
+impl core::fmt::Debug for OperatorId {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("OperatorId")
+            .field("protocol_version", &self.protocol_version())
+            .field("operator_id_type", &self.operator_id_type())
+            .field("operator_id", &self.operator_id())
+            .field("reserved", &self.reserved())
+            .finish()
     }
 }
 
@@ -95,7 +127,24 @@ mod tests {
         b[2..16].copy_from_slice(b"GBR-OP-123ABCD");
         let m = OperatorId::decode(&b).unwrap();
         assert_eq!(m.text(), b"GBR-OP-123ABCD");
-        assert_eq!(m.protocol_version.code(), 0);
+        assert_eq!(m.protocol_version().code(), 0);
         assert_eq!(m.encode(), b);
+    }
+
+    proptest::proptest! {
+        /// Each setter writes its field's bits (the field table's) and no others.
+        #[test]
+        fn setters_write_only_their_bits(
+            mut a in proptest::array::uniform25(proptest::prelude::any::<u8>()),
+            mut d in proptest::array::uniform25(proptest::prelude::any::<u8>()),
+        ) {
+            a[0] = (a[0] & 0x0F) | (MESSAGE_TYPE << 4);
+            d[0] = (d[0] & 0x0F) | (MESSAGE_TYPE << 4);
+            let (a, d) = (OperatorId::decode(&a).unwrap(), OperatorId::decode(&d).unwrap());
+            assert_setter!(a, d, protocol_version / set_protocol_version, [field::PROTOCOL_VERSION]);
+            assert_setter!(a, d, operator_id_type / set_operator_id_type, [field::OPERATOR_ID_TYPE]);
+            assert_setter!(a, d, operator_id / set_operator_id, [field::OPERATOR_ID]);
+            assert_setter!(a, d, reserved / set_reserved, [field::RESERVED]);
+        }
     }
 }

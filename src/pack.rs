@@ -103,10 +103,12 @@ fn undecodable_error(bytes: &Bytes, present: u8) -> Option<DecodeError> {
     Message::decode(bytes).err()
 }
 
-const EMPTY: PackEntry = PackEntry::Undecodable { bytes: [0; 25], present: 0 };
+/// Filler of the slots past `len` (never seen: `entries()` stops at `len`).
+/// All-zero bytes, so filling nine slots is a `memset`, not a copy.
+const EMPTY: PackEntry = PackEntry::Message(Message::BasicId(crate::BasicId::ZEROS));
 
 /// A decoded or built message pack.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct MessagePack {
     /// Protocol version nibble of the pack header.
     pub protocol_version: ProtocolVersion,
@@ -145,7 +147,27 @@ impl MessagePack {
 
     /// Decodes a pack from `bytes` (3 + 25·n bytes; trailing padding, as in
     /// BLE 5 frames, is ignored).
+    #[inline]
     pub fn decode(bytes: &[u8], mode: PackMode) -> Result<Self, DecodeError> {
+        // Built in the return value itself, so the ~330-byte pack is not moved.
+        let mut out = Ok(Self::EMPTY);
+        if let Ok(pack) = &mut out
+            && let Err(e) = pack.decode_into(bytes, mode)
+        {
+            out = Err(e);
+        }
+        out
+    }
+
+    /// A pack of no messages, the starting point of [`MessagePack::decode_into`].
+    pub const EMPTY: Self =
+        Self { protocol_version: ProtocolVersion::F3411_22, len: 0, entries: [EMPTY; MAX_MESSAGES] };
+
+    /// [`MessagePack::decode`] into an existing value (a receiver's scratch
+    /// pack), so nothing is moved: on success `self` holds the pack, on error
+    /// it holds no message (`len() == 0`).
+    pub fn decode_into(&mut self, bytes: &[u8], mode: PackMode) -> Result<(), DecodeError> {
+        self.len = 0;
         let header = match bytes {
             [a, b, c, ..] => [*a, *b, *c],
             _ => return Err(DecodeError::Length { expected: field::MESSAGES, actual: bytes.len() }),
@@ -165,41 +187,59 @@ impl MessagePack {
         if count as usize > MAX_MESSAGES || (mode == PackMode::Strict && count == 0) {
             return Err(bad(PackError::MessageCount { count }));
         }
+        let strict = mode == PackMode::Strict;
         let needed = field::MESSAGES + count as usize * MESSAGE_SIZE;
-        let body = bytes.get(field::MESSAGES..).unwrap_or(&[]);
-        if mode == PackMode::Strict {
-            if bytes.len() < needed {
-                return Err(bad(PackError::Truncated { needed, actual: bytes.len() }));
-            }
-            let mut types = [0u8; MAX_MESSAGES];
-            for (slot, chunk) in types.iter_mut().zip(body.chunks_exact(MESSAGE_SIZE)).take(count as usize) {
-                *slot = chunk[0] >> 4;
-            }
-            check_content(&types[..count as usize])
-                .map_err(|(index, reason)| DecodeError::BadPack { index, reason })?;
+        if strict && bytes.len() < needed {
+            return Err(bad(PackError::Truncated { needed, actual: bytes.len() }));
         }
-        let mut entries = [EMPTY; MAX_MESSAGES];
-        for (i, entry) in entries.iter_mut().enumerate().take(count as usize) {
-            let rest = body.get(i * MESSAGE_SIZE..).unwrap_or(&[]);
-            match rest.first_chunk::<MESSAGE_SIZE>() {
-                // Each type's arm stores its own variant straight into the slot.
-                Some(message) => Message::decode_into(
-                    message,
-                    entry,
-                    |entry, m| *entry = PackEntry::Message(m),
-                    |entry, _| *entry = PackEntry::Undecodable { bytes: *message, present: MESSAGE_SIZE as u8 },
-                ),
-                None => {
-                    let mut message = [0u8; MESSAGE_SIZE];
-                    message[..rest.len()].copy_from_slice(rest);
-                    *entry = PackEntry::Undecodable { bytes: message, present: rest.len() as u8 };
+        // One pass: checkPackContent's rules on each type nibble, in order
+        // (so the first offending index is reported, as by the reference),
+        // then the slot is decoded straight into its entry.
+        let mut seen = [0u8; 6];
+        let count = (count as usize).min(MAX_MESSAGES);
+        for i in 0..count {
+            let start = field::MESSAGES + i * MESSAGE_SIZE;
+            let entry = &mut self.entries[i];
+            let Some(message) = bytes.get(start..start + MESSAGE_SIZE).and_then(|m| m.first_chunk::<MESSAGE_SIZE>())
+            else {
+                // Only a lenient decode gets here: a pack cut short.
+                let rest = bytes.get(start..).unwrap_or(&[]);
+                let mut message = [0u8; MESSAGE_SIZE];
+                message[..rest.len()].copy_from_slice(rest);
+                *entry = PackEntry::Undecodable { bytes: message, present: rest.len() as u8 };
+                continue;
+            };
+            if strict {
+                let message_type = message[0] >> 4;
+                let index = Some(i as u8);
+                let reason = match message_type {
+                    0xF => Some(PackError::Nested),
+                    0x6..=0xE => Some(PackError::ReservedType { message_type }),
+                    t => {
+                        let t = t as usize;
+                        seen[t] += 1;
+                        (seen[t] > MAX_PER_TYPE[t]).then_some(PackError::TooMany { message_type, max: MAX_PER_TYPE[t] })
+                    }
+                };
+                if let Some(reason) = reason {
+                    return Err(DecodeError::BadPack { index, reason });
                 }
             }
+            // Each type's arm stores its own variant straight into the slot.
+            Message::decode_into(
+                message,
+                entry,
+                |entry, m| *entry = PackEntry::Message(m),
+                |entry, _| *entry = PackEntry::Undecodable { bytes: *message, present: MESSAGE_SIZE as u8 },
+            );
         }
-        Ok(Self { protocol_version: ProtocolVersion::from_wire(header[0]), len: count, entries })
+        self.protocol_version = ProtocolVersion::from_wire(header[0]);
+        self.len = count as u8;
+        Ok(())
     }
 
     /// Number of message slots (the header's n).
+    #[inline]
     pub fn len(&self) -> usize {
         self.len as usize
     }
@@ -236,6 +276,15 @@ impl MessagePack {
         EncodedPack { bytes, len: field::MESSAGES + self.len() * MESSAGE_SIZE }
     }
 }
+
+impl PartialEq for MessagePack {
+    /// Same header and same slots (the filler past `len` is not compared).
+    fn eq(&self, other: &Self) -> bool {
+        self.protocol_version == other.protocol_version && self.entries() == other.entries()
+    }
+}
+
+impl Eq for MessagePack {}
 
 /// `checkPackContent` on the type nibbles of a pack's messages.
 fn check_content(types: &[u8]) -> Result<(), (Option<u8>, PackError)> {
@@ -341,6 +390,27 @@ mod tests {
                 if bytes.len() >= n {
                     prop_assert_eq!(encoded.as_bytes(), &bytes[..n]);
                 }
+            }
+        }
+
+        /// `decode_into` a reused scratch pack agrees with `decode`, and
+        /// holds no message after an error.
+        #[test]
+        fn decode_into_equals_decode(
+            first in proptest::collection::vec(any::<u8>(), 0..260),
+            bytes in proptest::collection::vec(any::<u8>(), 0..260),
+            strict: bool,
+        ) {
+            let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
+            let mut scratch = MessagePack::EMPTY;
+            let _ = scratch.decode_into(&first, PackMode::Lenient);
+            match (scratch.decode_into(&bytes, mode), MessagePack::decode(&bytes, mode)) {
+                (Ok(()), Ok(pack)) => prop_assert_eq!(&scratch, &pack),
+                (Err(a), Err(b)) => {
+                    prop_assert_eq!(a, b);
+                    prop_assert_eq!(scratch.len(), 0);
+                }
+                (a, b) => prop_assert!(false, "decode_into {:?} vs decode {:?}", a, b),
             }
         }
 

@@ -23,52 +23,84 @@ pub mod field {
 /// Message type code.
 pub const MESSAGE_TYPE: u8 = 0x3;
 
-/// A decoded or built Self-ID message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct SelfId {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Description type.
-    pub desc_type: DescType,
-    /// The 23 description bytes as sent (text up to the first NUL).
-    pub desc: [u8; 23],
+/// A decoded or built Self-ID message: its 25-byte wire image, read and
+/// written through typed accessors (see [`crate::Location`]).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct SelfId(Bytes);
+
+impl Default for SelfId {
+    /// Protocol version 2, every field zero on the wire.
+    fn default() -> Self {
+        Self::EMPTY
+    }
 }
 
 impl SelfId {
+    /// Protocol version 2, every other byte zero.
+    pub const EMPTY: Self = {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        Self(b)
+    };
+
     /// A Self-ID from text, as `strncpy` (at most 23 bytes).
     pub fn from_text(desc_type: DescType, text: &[u8]) -> Result<Self, EncodeError> {
-        Ok(Self { protocol_version: ProtocolVersion::default(), desc_type, desc: wire::text_slot("desc", text)? })
+        Ok(Self::EMPTY.with_desc_type(desc_type).with_desc(wire::text_slot("desc", text)?))
     }
 
     /// The description text (bytes before the first NUL).
     pub fn text(&self) -> &[u8] {
-        wire::until_nul(&self.desc)
+        wire::until_nul(&self.0[field::DESC.byte..])
     }
 
     /// Decodes a Self-ID message.
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self::decode_unchecked(bytes))
+        Ok(Self(*bytes))
     }
 
-    #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Self {
-        Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            desc_type: DescType::from_wire(wire::get_u8(b, field::DESC_TYPE)),
-            desc: wire::get_array(b, field::DESC),
-        }
+    #[inline(always)]
+    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
     }
 
     /// Encodes the message.
-    #[inline]
-    pub fn encode(&self) -> Bytes {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        wire::put_u8(&mut b, field::DESC_TYPE, self.desc_type.code());
-        wire::put_array(&mut b, field::DESC, &self.desc);
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    wire_field! {
+        /// Description type.
+        desc_type / set_desc_type / with_desc_type: DescType,
+        read |b| DescType::from_wire(wire::get_u8(b, field::DESC_TYPE)),
+        write |b, v| wire::put_u8(b, field::DESC_TYPE, v.code())
+    }
+
+    wire_field! {
+        /// The 23 description bytes as sent (text up to the first NUL).
+        desc / set_desc / with_desc: [u8; 23],
+        read |b| wire::get_array(b, field::DESC),
+        write |b, v| wire::put_array(b, field::DESC, &v)
+    }
+}
+
+impl core::fmt::Debug for SelfId {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("SelfId")
+            .field("protocol_version", &self.protocol_version())
+            .field("desc_type", &self.desc_type())
+            .field("desc", &self.desc())
+            .finish()
     }
 }
 
@@ -83,5 +115,21 @@ mod tests {
         assert_eq!(back.text(), b"Survey flight");
         assert!(SelfId::from_text(DescType::TEXT, &[b'x'; 24]).is_err());
         assert_eq!(SelfId::from_text(DescType::TEXT, &[b'x'; 23]).unwrap().text().len(), 23);
+    }
+
+    proptest::proptest! {
+        /// Each setter writes its field's bits (the field table's) and no others.
+        #[test]
+        fn setters_write_only_their_bits(
+            mut a in proptest::array::uniform25(proptest::prelude::any::<u8>()),
+            mut d in proptest::array::uniform25(proptest::prelude::any::<u8>()),
+        ) {
+            a[0] = (a[0] & 0x0F) | (MESSAGE_TYPE << 4);
+            d[0] = (d[0] & 0x0F) | (MESSAGE_TYPE << 4);
+            let (a, d) = (SelfId::decode(&a).unwrap(), SelfId::decode(&d).unwrap());
+            assert_setter!(a, d, protocol_version / set_protocol_version, [field::PROTOCOL_VERSION]);
+            assert_setter!(a, d, desc_type / set_desc_type, [field::DESC_TYPE]);
+            assert_setter!(a, d, desc / set_desc, [field::DESC]);
+        }
     }
 }

@@ -18,10 +18,10 @@
 //! | 20–23 | | `timestamp` (u32, s since 2019-01-01 00:00 UTC) |
 //! | 24 | | reserved |
 
-use crate::wire::{self, Bytes, FieldSpec};
+use crate::wire::{self, Bytes, FieldSpec, get_bits, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16, put_u32};
 use crate::{
-    Altitude, Angle, AreaRadius, CategoryEu, ClassEu, ClassificationType, DecodeError, OperatorLocationType,
-    ProtocolVersion, Since2019,
+    Altitude, Angle, AreaRadius, CategoryEu, ClassEu, ClassificationType, DecodeError, EncodeError,
+    OperatorLocationType, ProtocolVersion, Since2019,
 };
 
 /// Field table (see `spec/fields.csv`).
@@ -67,89 +67,199 @@ pub mod field {
 /// Message type code.
 pub const MESSAGE_TYPE: u8 = 0x4;
 
-/// A decoded or built System message.
+/// Reserved bits of a System message: zero when sent, kept when received.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct System {
-    /// Protocol version nibble.
-    pub protocol_version: ProtocolVersion,
-    /// Source of the operator location.
-    pub operator_location_type: OperatorLocationType,
-    /// Classification region. The EU category and class are carried whatever
-    /// its value, as the reference does.
-    pub classification_type: ClassificationType,
-    /// Operator latitude.
-    pub operator_latitude: Angle,
-    /// Operator longitude.
-    pub operator_longitude: Angle,
-    /// Number of aircraft in the area.
-    pub area_count: u16,
-    /// Radius of the operating area.
-    pub area_radius: AreaRadius,
-    /// Area ceiling (geodetic).
-    pub area_ceiling: Altitude,
-    /// Area floor (geodetic).
-    pub area_floor: Altitude,
-    /// EU category.
-    pub category_eu: CategoryEu,
-    /// EU class.
-    pub class_eu: ClassEu,
-    /// Operator geodetic altitude.
-    pub operator_altitude_geo: Altitude,
-    /// Time of the message.
-    pub timestamp: Since2019,
-    /// Reserved bits: byte 1 bits 5–7 (`.0`, 0–7) and byte 24 (`.1`).
-    pub reserved: (u8, u8),
+pub struct SystemReserved {
+    bits: u8,
+    byte: u8,
+}
+
+impl SystemReserved {
+    /// The reserved bits: byte 1 bits 5–7 (`bits` ≤ 7) and byte 24.
+    pub const fn new(bits: u8, byte: u8) -> Result<Self, EncodeError> {
+        if bits > 0x07 {
+            return Err(EncodeError::OutOfRange {
+                field: field::RESERVED_1.name,
+                value: bits as f64,
+                min: 0.0,
+                max: 7.0,
+                unknown: None,
+            });
+        }
+        Ok(Self { bits, byte })
+    }
+
+    /// Byte 1 bits 5–7 (0–7).
+    pub const fn bits(self) -> u8 {
+        self.bits
+    }
+
+    /// Byte 24.
+    pub const fn byte(self) -> u8 {
+        self.byte
+    }
+
+    /// True when every reserved bit is zero, as a sender must leave them.
+    pub const fn is_zero(self) -> bool {
+        self.bits == 0 && self.byte == 0
+    }
+}
+
+/// A decoded or built System message: its 25-byte wire image, read and
+/// written through typed accessors (see [`crate::Location`]). Build one with
+/// [`System::default`] and the `with_*` methods.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct System(Bytes);
+
+impl Default for System {
+    /// Protocol version 2, every field zero on the wire.
+    fn default() -> Self {
+        Self::EMPTY
+    }
 }
 
 impl System {
+    /// Protocol version 2, every other byte zero.
+    pub const EMPTY: Self = {
+        let mut b = [0u8; 25];
+        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
+        Self(b)
+    };
+
     /// Decodes a System message. Only the type nibble is checked (as the reference does).
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self::decode_unchecked(bytes))
+        Ok(Self(*bytes))
     }
 
-    #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Self {
-        use wire::{get_bits, get_u8, get_u16, get_u32};
-        Self {
-            protocol_version: ProtocolVersion::from_wire(b[0]),
-            operator_location_type: OperatorLocationType::from_wire(get_bits(b, field::OPERATOR_LOCATION_TYPE)),
-            classification_type: ClassificationType::from_wire(get_bits(b, field::CLASSIFICATION_TYPE)),
-            operator_latitude: Angle::from_raw(get_u32(b, field::OPERATOR_LATITUDE) as i32),
-            operator_longitude: Angle::from_raw(get_u32(b, field::OPERATOR_LONGITUDE) as i32),
-            area_count: get_u16(b, field::AREA_COUNT),
-            area_radius: AreaRadius::from_raw(get_u8(b, field::AREA_RADIUS)),
-            area_ceiling: Altitude::from_raw(get_u16(b, field::AREA_CEILING)),
-            area_floor: Altitude::from_raw(get_u16(b, field::AREA_FLOOR)),
-            category_eu: CategoryEu::from_wire(get_bits(b, field::CATEGORY_EU)),
-            class_eu: ClassEu::from_wire(get_bits(b, field::CLASS_EU)),
-            operator_altitude_geo: Altitude::from_raw(get_u16(b, field::OPERATOR_ALTITUDE_GEO)),
-            timestamp: Since2019(get_u32(b, field::TIMESTAMP)),
-            reserved: (get_bits(b, field::RESERVED_1), get_u8(b, field::RESERVED_24)),
-        }
+    #[inline(always)]
+    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
+        Self(*b)
     }
 
     /// Encodes the message.
-    #[inline]
-    pub fn encode(&self) -> Bytes {
-        use wire::{put_u16, put_u32};
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, self.protocol_version);
-        b[field::OPERATOR_LOCATION_TYPE.byte] = ((self.reserved.0 & 0x07) << field::RESERVED_1.bit)
-            | (self.classification_type.code() << field::CLASSIFICATION_TYPE.bit)
-            | self.operator_location_type.code();
-        put_u32(&mut b, field::OPERATOR_LATITUDE, self.operator_latitude.raw() as u32);
-        put_u32(&mut b, field::OPERATOR_LONGITUDE, self.operator_longitude.raw() as u32);
-        put_u16(&mut b, field::AREA_COUNT, self.area_count);
-        b[field::AREA_RADIUS.byte] = self.area_radius.raw();
-        put_u16(&mut b, field::AREA_CEILING, self.area_ceiling.raw());
-        put_u16(&mut b, field::AREA_FLOOR, self.area_floor.raw());
-        b[field::CLASS_EU.byte] = (self.category_eu.code() << field::CATEGORY_EU.bit) | self.class_eu.code();
-        put_u16(&mut b, field::OPERATOR_ALTITUDE_GEO, self.operator_altitude_geo.raw());
-        put_u32(&mut b, field::TIMESTAMP, self.timestamp.0);
-        b[field::RESERVED_24.byte] = self.reserved.1;
-        b
+    #[inline(always)]
+    pub const fn encode(&self) -> Bytes {
+        self.0
+    }
+
+    /// The wire image.
+    #[inline(always)]
+    pub const fn as_bytes(&self) -> &Bytes {
+        &self.0
+    }
+
+    protocol_version_field!();
+
+    code_field! {
+        /// Source of the operator location.
+        operator_location_type / set_operator_location_type / with_operator_location_type: OperatorLocationType =
+            field::OPERATOR_LOCATION_TYPE
+    }
+
+    code_field! {
+        /// Classification region. The EU category and class are carried whatever
+        /// its value, as the reference does.
+        classification_type / set_classification_type / with_classification_type: ClassificationType =
+            field::CLASSIFICATION_TYPE
+    }
+
+    wire_field! {
+        /// Operator latitude.
+        operator_latitude / set_operator_latitude / with_operator_latitude: Angle,
+        read |b| Angle::from_raw(get_u32(b, field::OPERATOR_LATITUDE) as i32),
+        write |b, v| put_u32(b, field::OPERATOR_LATITUDE, v.raw() as u32)
+    }
+
+    wire_field! {
+        /// Operator longitude.
+        operator_longitude / set_operator_longitude / with_operator_longitude: Angle,
+        read |b| Angle::from_raw(get_u32(b, field::OPERATOR_LONGITUDE) as i32),
+        write |b, v| put_u32(b, field::OPERATOR_LONGITUDE, v.raw() as u32)
+    }
+
+    wire_field! {
+        /// Number of aircraft in the area.
+        area_count / set_area_count / with_area_count: u16,
+        read |b| get_u16(b, field::AREA_COUNT),
+        write |b, v| put_u16(b, field::AREA_COUNT, v)
+    }
+
+    wire_field! {
+        /// Radius of the operating area.
+        area_radius / set_area_radius / with_area_radius: AreaRadius,
+        read |b| AreaRadius::from_raw(get_u8(b, field::AREA_RADIUS)),
+        write |b, v| put_u8(b, field::AREA_RADIUS, v.raw())
+    }
+
+    wire_field! {
+        /// Area ceiling (geodetic).
+        area_ceiling / set_area_ceiling / with_area_ceiling: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::AREA_CEILING)),
+        write |b, v| put_u16(b, field::AREA_CEILING, v.raw())
+    }
+
+    wire_field! {
+        /// Area floor (geodetic).
+        area_floor / set_area_floor / with_area_floor: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::AREA_FLOOR)),
+        write |b, v| put_u16(b, field::AREA_FLOOR, v.raw())
+    }
+
+    code_field! {
+        /// EU category.
+        category_eu / set_category_eu / with_category_eu: CategoryEu = field::CATEGORY_EU
+    }
+
+    code_field! {
+        /// EU class.
+        class_eu / set_class_eu / with_class_eu: ClassEu = field::CLASS_EU
+    }
+
+    wire_field! {
+        /// Operator geodetic altitude.
+        operator_altitude_geo / set_operator_altitude_geo / with_operator_altitude_geo: Altitude,
+        read |b| Altitude::from_raw(get_u16(b, field::OPERATOR_ALTITUDE_GEO)),
+        write |b, v| put_u16(b, field::OPERATOR_ALTITUDE_GEO, v.raw())
+    }
+
+    wire_field! {
+        /// Time of the message.
+        timestamp / set_timestamp / with_timestamp: Since2019,
+        read |b| Since2019(get_u32(b, field::TIMESTAMP)),
+        write |b, v| put_u32(b, field::TIMESTAMP, v.0)
+    }
+
+    wire_field! {
+        /// Reserved bits.
+        reserved / set_reserved / with_reserved: SystemReserved,
+        read |b| SystemReserved { bits: get_bits(b, field::RESERVED_1), byte: get_u8(b, field::RESERVED_24) },
+        write |b, v| {
+            put_bits(b, field::RESERVED_1, v.bits);
+            put_u8(b, field::RESERVED_24, v.byte);
+        }
+    }
+}
+
+impl core::fmt::Debug for System {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("System")
+            .field("protocol_version", &self.protocol_version())
+            .field("operator_location_type", &self.operator_location_type())
+            .field("classification_type", &self.classification_type())
+            .field("operator_latitude", &self.operator_latitude())
+            .field("operator_longitude", &self.operator_longitude())
+            .field("area_count", &self.area_count())
+            .field("area_radius", &self.area_radius())
+            .field("area_ceiling", &self.area_ceiling())
+            .field("area_floor", &self.area_floor())
+            .field("category_eu", &self.category_eu())
+            .field("class_eu", &self.class_eu())
+            .field("operator_altitude_geo", &self.operator_altitude_geo())
+            .field("timestamp", &self.timestamp())
+            .field("reserved", &self.reserved())
+            .finish()
     }
 }
 
@@ -158,11 +268,46 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    #[test]
+    fn reserved_bits_are_bounded() {
+        assert!(SystemReserved::new(7, 255).is_ok());
+        assert!(matches!(
+            SystemReserved::new(8, 0),
+            Err(EncodeError::OutOfRange { field: "reserved_1", max: 7.0, .. })
+        ));
+    }
+
+    fn system(mut b: Bytes) -> System {
+        b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
+        System::decode(&b).unwrap()
+    }
+
     proptest! {
         #[test]
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
             b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
             prop_assert_eq!(System::decode(&b).unwrap().encode(), b);
+        }
+
+        /// Each setter writes its field's bits (the field table's) and no others.
+        #[test]
+        fn setters_write_only_their_bits(a in proptest::array::uniform25(any::<u8>()), d in proptest::array::uniform25(any::<u8>())) {
+            let (a, d) = (system(a), system(d));
+            use field::*;
+            assert_setter!(a, d, protocol_version / set_protocol_version, [PROTOCOL_VERSION]);
+            assert_setter!(a, d, operator_location_type / set_operator_location_type, [OPERATOR_LOCATION_TYPE]);
+            assert_setter!(a, d, classification_type / set_classification_type, [CLASSIFICATION_TYPE]);
+            assert_setter!(a, d, operator_latitude / set_operator_latitude, [OPERATOR_LATITUDE]);
+            assert_setter!(a, d, operator_longitude / set_operator_longitude, [OPERATOR_LONGITUDE]);
+            assert_setter!(a, d, area_count / set_area_count, [AREA_COUNT]);
+            assert_setter!(a, d, area_radius / set_area_radius, [AREA_RADIUS]);
+            assert_setter!(a, d, area_ceiling / set_area_ceiling, [AREA_CEILING]);
+            assert_setter!(a, d, area_floor / set_area_floor, [AREA_FLOOR]);
+            assert_setter!(a, d, category_eu / set_category_eu, [CATEGORY_EU]);
+            assert_setter!(a, d, class_eu / set_class_eu, [CLASS_EU]);
+            assert_setter!(a, d, operator_altitude_geo / set_operator_altitude_geo, [OPERATOR_ALTITUDE_GEO]);
+            assert_setter!(a, d, timestamp / set_timestamp, [TIMESTAMP]);
+            assert_setter!(a, d, reserved / set_reserved, [RESERVED_1, RESERVED_24]);
         }
     }
 }

@@ -461,19 +461,19 @@ impl Aircraft {
     /// The authentication, when all its pages are there (module docs).
     pub fn authentication(&self) -> Option<AssembledAuth> {
         let (_, first) = self.auth_pages.first()?.as_ref()?;
-        let header = first.page.header()?;
+        let header = first.page().header()?;
         let (last_page_index, length, timestamp) = (header.last_page_index, header.length, header.timestamp);
         let mut out = Vec::with_capacity(crate::auth::max_length(last_page_index) as usize);
-        out.extend_from_slice(first.page.data());
+        out.extend_from_slice(first.page().data());
         for page in 1..=usize::from(last_page_index) {
             let (_, auth) = self.auth_pages.get(page)?.as_ref()?;
-            if auth.auth_type != first.auth_type {
+            if auth.auth_type() != first.auth_type() {
                 return None;
             }
-            out.extend_from_slice(auth.page.data());
+            out.extend_from_slice(auth.page().data());
         }
         out.truncate(usize::from(length));
-        Some(AssembledAuth { auth_type: first.auth_type, timestamp, data: out })
+        Some(AssembledAuth { auth_type: first.auth_type(), timestamp, data: out })
     }
 
     /// The latest extension and the latest Location, when the extension
@@ -512,8 +512,8 @@ impl Aircraft {
     }
 
     fn file_basic_id(&mut self, basic_id: &BasicId, received: Received) -> Option<UasKey> {
-        let id_type = basic_id.id_type.code();
-        let same_type = |r: &Option<Received>| matches!(r, Some(Received { message: Message::BasicId(b), .. }) if b.id_type.code() == id_type);
+        let id_type = basic_id.id_type().code();
+        let same_type = |r: &Option<Received>| matches!(r, Some(Received { message: Message::BasicId(b), .. }) if b.id_type().code() == id_type);
         let index = self
             .basic_ids
             .iter()
@@ -532,10 +532,10 @@ impl Aircraft {
     }
 
     fn file_auth_page(&mut self, auth: &Authentication, time: f64) {
-        let page = usize::from(auth.page.number());
+        let page = usize::from(auth.page().number());
         if page == 0 {
             let changed = match self.auth_pages.first() {
-                Some(Some((_, old))) => old.auth_type != auth.auth_type || old.page != auth.page,
+                Some(Some((_, old))) => old.auth_type() != auth.auth_type() || old.page() != auth.page(),
                 _ => true,
             };
             if changed {
@@ -568,7 +568,7 @@ impl Aircraft {
             if let Message::BasicId(b) = theirs.message {
                 let time = theirs.time;
                 let existing = self.basic_ids.iter().position(
-                    |r| matches!(r, Some(Received { message: Message::BasicId(m), .. }) if m.id_type == b.id_type),
+                    |r| matches!(r, Some(Received { message: Message::BasicId(m), .. }) if m.id_type() == b.id_type()),
                 );
                 match existing {
                     Some(index) => {
@@ -611,8 +611,8 @@ struct UasKey(u8, [u8; 20]);
 impl UasKey {
     /// None for ID type None or an all-zero UAS ID: they identify nothing.
     fn of(basic_id: &BasicId) -> Option<Self> {
-        let id_type = basic_id.id_type.code();
-        (id_type != 0 && basic_id.uas_id.0 != [0; 20]).then_some(UasKey(id_type, basic_id.uas_id.0))
+        let id_type = basic_id.id_type().code();
+        (id_type != 0 && basic_id.uas_id().0 != [0; 20]).then_some(UasKey(id_type, basic_id.uas_id().0))
     }
 }
 
@@ -927,12 +927,10 @@ mod tests {
     const WIFI_A: [u8; 6] = [0x02, 0, 0, 0, 0, 0xA2];
 
     fn location(tenths: u16, lat: i32) -> Message {
-        Location {
-            latitude: crate::Angle::from_raw(lat),
-            timestamp: crate::TenthsAfterHour::from_raw(tenths),
-            ..Default::default()
-        }
-        .into()
+        Location::default()
+            .with_latitude(crate::Angle::from_raw(lat))
+            .with_timestamp(crate::TenthsAfterHour::from_raw(tenths))
+            .into()
     }
 
     fn basic_id(text: &[u8]) -> Message {
@@ -1065,7 +1063,7 @@ mod tests {
         let aircraft = tracker.aircraft().next().unwrap();
         assert_eq!(aircraft.id(), AircraftId(0));
         assert_eq!(aircraft.transmitters().len(), 3);
-        assert_eq!(aircraft.location().unwrap().0.latitude.raw(), 79);
+        assert_eq!(aircraft.location().unwrap().0.latitude().raw(), 79);
         assert_eq!(aircraft.count(MessageType::Location), 3);
         assert_eq!(aircraft.count(MessageType::BasicId), 2);
         assert_eq!(tracker.stats().merges, 1);
@@ -1096,7 +1094,7 @@ mod tests {
     }
 
     fn auth(page: AuthPage) -> Message {
-        Authentication { protocol_version: Default::default(), auth_type: AuthType::UAS_ID_SIGNATURE, page }.into()
+        Authentication::new(AuthType::UAS_ID_SIGNATURE, page).into()
     }
 
     #[test]
@@ -1126,12 +1124,8 @@ mod tests {
         send(&mut tracker, 2.0, 4, &new0);
         assert_eq!(tracker.aircraft().next().unwrap().authentication(), None);
         // A page of another auth type does not complete it.
-        let other_type: Message = Authentication {
-            protocol_version: Default::default(),
-            auth_type: AuthType::OPERATOR_ID_SIGNATURE,
-            page: AuthPage::other(1, [8; 23]).unwrap(),
-        }
-        .into();
+        let other_type: Message =
+            Authentication::new(AuthType::OPERATOR_ID_SIGNATURE, AuthPage::other(1, [8; 23]).unwrap()).into();
         send(&mut tracker, 2.1, 5, &other_type);
         assert_eq!(tracker.aircraft().next().unwrap().authentication(), None);
         send(&mut tracker, 2.2, 6, &auth(AuthPage::other(1, [8; 23]).unwrap()));
@@ -1158,7 +1152,7 @@ mod tests {
     fn extension_pairing_rules() {
         let id = basic_id(b"1596F3A7C2D84E0B");
         let Message::BasicId(b) = id else { unreachable!() };
-        let check = uas_id_check(&b.uas_id.0);
+        let check = uas_id_check(&b.uas_id().0);
         let run = |messages: &[Message]| {
             let mut tracker = Tracker::new();
             let payload = pack(messages);
@@ -1167,8 +1161,8 @@ mod tests {
         };
         let paired = run(&[id, location(1834, 5), extension(1834, check)]);
         let pairing = paired.paired_extension().unwrap();
-        assert_eq!(pairing.location.timestamp.raw(), 1834);
-        assert_eq!(pairing.extension.body.uas_id_check, check);
+        assert_eq!(pairing.location.timestamp().raw(), 1834);
+        assert_eq!(pairing.extension.body().uas_id_check, check);
         assert_eq!(paired.extension_count(), 1);
         assert_eq!(paired.count(MessageType::SelfId), 0, "the extension has its own slot");
         // Another Location timestamp, another UAS ID, no Location, no Basic ID.
@@ -1199,7 +1193,7 @@ mod tests {
         .into();
         let payload = pack(&[serial, caa]);
         tracker.receive_frame(1.0, &frame(Transport::WifiBeacon, WIFI_A, 1, &payload));
-        let ids: Vec<_> = tracker.aircraft().next().unwrap().basic_ids().map(|(b, _)| b.id_type).collect();
+        let ids: Vec<_> = tracker.aircraft().next().unwrap().basic_ids().map(|(b, _)| b.id_type()).collect();
         assert_eq!(ids.len(), 2);
         // The CAA ID heard on BLE merges the BLE transmitter in.
         let bytes = caa.encode();

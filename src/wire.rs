@@ -117,7 +117,7 @@ pub(crate) fn put_u32(b: &mut Bytes, f: FieldSpec, value: u32) {
 
 /// Copies a byte field into an array of its exact length.
 #[inline(always)]
-pub(crate) fn get_array<const N: usize>(b: &Bytes, f: FieldSpec) -> [u8; N] {
+pub(crate) const fn get_array<const N: usize>(b: &Bytes, f: FieldSpec) -> [u8; N] {
     let mut out = [0u8; N];
     let mut i = 0;
     while i < N {
@@ -170,4 +170,15 @@ pub(crate) fn text_slot<const N: usize>(field: &'static str, text: &[u8]) -> Res
         *slot = *byte;
     }
     Ok(out)
+}
+
+/// Test support: copies the bits of field `f` from `src` into `dst`.
+#[cfg(test)]
+pub(crate) fn copy_field(dst: &mut Bytes, src: &Bytes, f: FieldSpec) {
+    let mut bit = f.byte * 8 + f.bit as usize;
+    for _ in 0..f.width {
+        let (byte, shift) = (bit / 8, bit % 8);
+        dst[byte] = (dst[byte] & !(1 << shift)) | (src[byte] & (1 << shift));
+        bit += 1;
+    }
 }

@@ -9,18 +9,16 @@ use ridx::*;
 
 fn standard_messages() -> Vec<Message> {
     let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"1581F4XFC2345").unwrap());
-    let location = Location {
-        status: Status::AIRBORNE,
-        direction: Direction::from_degrees(271.0).unwrap(),
-        speed_horizontal: HorizontalSpeed::from_metres_per_second(17.25).unwrap(),
-        latitude: Angle::latitude("latitude", 52.0116).unwrap(),
-        longitude: Angle::longitude("longitude", 4.3571).unwrap(),
-        altitude_geo: Altitude::from_metres("altitude_geo", 120.0).unwrap(),
-        horiz_accuracy: HorizontalAccuracy::METER_3,
-        timestamp: TenthsAfterHour::from_seconds(612.3).unwrap(),
-        ..Default::default()
-    };
-    let system = System { area_count: 1, timestamp: Since2019(251_000_000), ..Default::default() };
+    let location = Location::default()
+        .with_status(Status::AIRBORNE)
+        .with_direction(Direction::from_degrees(271.0).unwrap())
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(17.25).unwrap())
+        .with_latitude(Angle::latitude("latitude", 52.0116).unwrap())
+        .with_longitude(Angle::longitude("longitude", 4.3571).unwrap())
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", 120.0).unwrap())
+        .with_horiz_accuracy(HorizontalAccuracy::METER_3)
+        .with_timestamp(TenthsAfterHour::from_seconds(612.3).unwrap());
+    let system = System::default().with_area_count(1).with_timestamp(Since2019(251_000_000));
     let operator_id = OperatorId::from_text(OperatorIdType::OPERATOR_ID, b"NLD-OP-77AB").unwrap();
     vec![basic_id.into(), location.into(), system.into(), operator_id.into()]
 }
@@ -34,8 +32,8 @@ fn extension(carriage: Carriage, messages: &[Message]) -> Message {
         horizontal_error: Some(PositionError::from_metres(1.9).unwrap()),
         vertical_error: Some(PositionError::from_metres(3.1).unwrap()),
         interval: Some(BroadcastInterval::from_seconds(0.1).unwrap()),
-        location_timestamp: location.timestamp.raw(),
-        uas_id_check: uas_id_check(&basic_id.uas_id.0),
+        location_timestamp: location.timestamp().raw(),
+        uas_id_check: uas_id_check(&basic_id.uas_id().0),
         ..ExtensionBody::new(Candidate::Two)
     };
     Extension::new(carriage, body).into()
@@ -58,8 +56,8 @@ fn compatible_carriage_passes_the_reference_rules() {
     // description type 201 whose text starts with "uN".
     let raw = strict.entries()[4].bytes();
     let legacy = SelfId::decode(&raw).unwrap();
-    assert_eq!(legacy.desc_type.code(), 201);
-    assert_eq!(&legacy.desc[..2], b"uN");
+    assert_eq!(legacy.desc_type().code(), 201);
+    assert_eq!(&legacy.desc()[..2], b"uN");
 }
 
 #[test]

@@ -390,14 +390,13 @@ impl Wire {
     fn to_ridx(&self) -> Message {
         let version = ProtocolVersion::new(self.protocol_version).expect("builders take versions 0–2");
         match self.body.clone() {
-            Body::BasicId { ua_type, id_type, uas_id, reserved } => BasicId {
-                protocol_version: version,
-                id_type: IdType::new(id_type).unwrap(),
-                ua_type: UaType::new(ua_type).unwrap(),
-                uas_id: UasId(uas_id),
-                reserved,
-            }
-            .into(),
+            Body::BasicId { ua_type, id_type, uas_id, reserved } => BasicId::default()
+                .with_protocol_version(version)
+                .with_id_type(IdType::new(id_type).unwrap())
+                .with_ua_type(UaType::new(ua_type).unwrap())
+                .with_uas_id(UasId(uas_id))
+                .with_reserved(reserved)
+                .into(),
             Body::Location {
                 speed_mult,
                 ew_direction,
@@ -420,41 +419,40 @@ impl Wire {
                 ts_accuracy,
                 reserved_23,
                 reserved_24,
-            } => Location {
-                protocol_version: version,
-                status: Status::new(status).unwrap(),
-                height_type: HeightType::new(height_type).unwrap(),
-                direction: Direction::from_raw(direction, ew_direction == 1),
-                speed_horizontal: HorizontalSpeed::from_raw(speed_horizontal, speed_mult == 1),
-                speed_vertical: VerticalSpeed::from_raw(speed_vertical),
-                latitude: Angle::from_raw(latitude),
-                longitude: Angle::from_raw(longitude),
-                altitude_baro: Altitude::from_raw(altitude_baro),
-                altitude_geo: Altitude::from_raw(altitude_geo),
-                height: Altitude::from_raw(height),
-                horiz_accuracy: HorizontalAccuracy::new(horiz_accuracy).unwrap(),
-                vert_accuracy: VerticalAccuracy::new(vert_accuracy).unwrap(),
-                baro_accuracy: VerticalAccuracy::new(baro_accuracy).unwrap(),
-                speed_accuracy: SpeedAccuracy::new(speed_accuracy).unwrap(),
-                timestamp: TenthsAfterHour::from_raw(timestamp),
-                ts_accuracy: TimestampAccuracy::new(ts_accuracy).unwrap(),
-                reserved: LocationReserved { flag: reserved_1 == 1, nibble: reserved_23, byte: reserved_24 },
-            }
-            .into(),
-            Body::Authentication { data_page, auth_type, page } => Authentication {
-                protocol_version: version,
-                auth_type: AuthType::new(auth_type).unwrap(),
-                page: match page {
+            } => Location::default()
+                .with_protocol_version(version)
+                .with_status(Status::new(status).unwrap())
+                .with_height_type(HeightType::new(height_type).unwrap())
+                .with_direction(Direction::from_raw(direction, ew_direction == 1))
+                .with_speed_horizontal(HorizontalSpeed::from_raw(speed_horizontal, speed_mult == 1))
+                .with_speed_vertical(VerticalSpeed::from_raw(speed_vertical))
+                .with_latitude(Angle::from_raw(latitude))
+                .with_longitude(Angle::from_raw(longitude))
+                .with_altitude_baro(Altitude::from_raw(altitude_baro))
+                .with_altitude_geo(Altitude::from_raw(altitude_geo))
+                .with_height(Altitude::from_raw(height))
+                .with_horiz_accuracy(HorizontalAccuracy::new(horiz_accuracy).unwrap())
+                .with_vert_accuracy(VerticalAccuracy::new(vert_accuracy).unwrap())
+                .with_baro_accuracy(VerticalAccuracy::new(baro_accuracy).unwrap())
+                .with_speed_accuracy(SpeedAccuracy::new(speed_accuracy).unwrap())
+                .with_timestamp(TenthsAfterHour::from_raw(timestamp))
+                .with_ts_accuracy(TimestampAccuracy::new(ts_accuracy).unwrap())
+                .with_reserved(LocationReserved::new(reserved_1 == 1, reserved_23, reserved_24).unwrap())
+                .into(),
+            Body::Authentication { data_page, auth_type, page } => {
+                let page = match page {
                     AuthPage::First { last_page_index, length, timestamp, auth_data } => {
                         ridx::AuthPage::first(last_page_index, length, Since2019(timestamp), auth_data).unwrap()
                     }
                     AuthPage::Other { auth_data } => ridx::AuthPage::other(data_page, auth_data).unwrap(),
-                },
+                };
+                Authentication::new(AuthType::new(auth_type).unwrap(), page).with_protocol_version(version).into()
             }
-            .into(),
-            Body::SelfId { desc_type, desc } => {
-                SelfId { protocol_version: version, desc_type: DescType::new(desc_type).unwrap(), desc }.into()
-            }
+            Body::SelfId { desc_type, desc } => SelfId::default()
+                .with_protocol_version(version)
+                .with_desc_type(DescType::new(desc_type).unwrap())
+                .with_desc(desc)
+                .into(),
             Body::System {
                 operator_location_type,
                 classification_type,
@@ -470,30 +468,28 @@ impl Wire {
                 operator_altitude_geo,
                 timestamp,
                 reserved_24,
-            } => System {
-                protocol_version: version,
-                operator_location_type: OperatorLocationType::new(operator_location_type).unwrap(),
-                classification_type: ClassificationType::new(classification_type).unwrap(),
-                operator_latitude: Angle::from_raw(operator_latitude),
-                operator_longitude: Angle::from_raw(operator_longitude),
-                area_count,
-                area_radius: AreaRadius::from_raw(area_radius),
-                area_ceiling: Altitude::from_raw(area_ceiling),
-                area_floor: Altitude::from_raw(area_floor),
-                category_eu: CategoryEu::new(category_eu).unwrap(),
-                class_eu: ClassEu::new(class_eu).unwrap(),
-                operator_altitude_geo: Altitude::from_raw(operator_altitude_geo),
-                timestamp: Since2019(timestamp),
-                reserved: (reserved_1, reserved_24),
-            }
-            .into(),
-            Body::OperatorId { operator_id_type, operator_id, reserved } => OperatorId {
-                protocol_version: version,
-                operator_id_type: OperatorIdType::new(operator_id_type).unwrap(),
-                operator_id,
-                reserved,
-            }
-            .into(),
+            } => System::default()
+                .with_protocol_version(version)
+                .with_operator_location_type(OperatorLocationType::new(operator_location_type).unwrap())
+                .with_classification_type(ClassificationType::new(classification_type).unwrap())
+                .with_operator_latitude(Angle::from_raw(operator_latitude))
+                .with_operator_longitude(Angle::from_raw(operator_longitude))
+                .with_area_count(area_count)
+                .with_area_radius(AreaRadius::from_raw(area_radius))
+                .with_area_ceiling(Altitude::from_raw(area_ceiling))
+                .with_area_floor(Altitude::from_raw(area_floor))
+                .with_category_eu(CategoryEu::new(category_eu).unwrap())
+                .with_class_eu(ClassEu::new(class_eu).unwrap())
+                .with_operator_altitude_geo(Altitude::from_raw(operator_altitude_geo))
+                .with_timestamp(Since2019(timestamp))
+                .with_reserved(ridx::SystemReserved::new(reserved_1, reserved_24).unwrap())
+                .into(),
+            Body::OperatorId { operator_id_type, operator_id, reserved } => OperatorId::default()
+                .with_protocol_version(version)
+                .with_operator_id_type(OperatorIdType::new(operator_id_type).unwrap())
+                .with_operator_id(operator_id)
+                .with_reserved(reserved)
+                .into(),
             Body::Reserved { payload } => ReservedMessage::new(self.message_type, version, payload).unwrap().into(),
         }
     }

@@ -10,10 +10,10 @@
 //!   through `ridx::decode` and `MessagePack::decode` in both modes.
 
 use proptest::prelude::*;
-use ridx::location::LocationReserved;
 use ridx::pack::{MessagePack, PackMode};
 use ridx::wire::FieldSpec;
 use ridx::*;
+use ridx::{LocationReserved, SystemReserved};
 
 fn version() -> impl Strategy<Value = ProtocolVersion> {
     (0u8..=2).prop_map(|v| ProtocolVersion::new(v).unwrap())
@@ -23,14 +23,13 @@ fn version() -> impl Strategy<Value = ProtocolVersion> {
 
 fn basic_id_raw() -> impl Strategy<Value = Message> {
     (version(), 0u8..16, 0u8..16, any::<[u8; 20]>(), any::<[u8; 3]>()).prop_map(|(v, id, ua, uas_id, reserved)| {
-        BasicId {
-            protocol_version: v,
-            id_type: IdType::new(id).unwrap(),
-            ua_type: UaType::new(ua).unwrap(),
-            uas_id: UasId(uas_id),
-            reserved,
-        }
-        .into()
+        BasicId::default()
+            .with_protocol_version(v)
+            .with_id_type(IdType::new(id).unwrap())
+            .with_ua_type(UaType::new(ua).unwrap())
+            .with_uas_id(UasId(uas_id))
+            .with_reserved(reserved)
+            .into()
     })
 }
 
@@ -41,27 +40,26 @@ fn location_raw() -> impl Strategy<Value = Message> {
     let reserved = (any::<bool>(), 0u8..16, any::<u8>());
     (flags, position, accuracy, reserved).prop_map(
         |((v, status, height_type, dir, speed, vs), (lat, lon, baro, geo, height), acc, (flag, nibble, byte))| {
-            Location {
-                protocol_version: v,
-                status: Status::new(status).unwrap(),
-                height_type: HeightType::new(height_type).unwrap(),
-                direction: Direction::from_raw(dir.0, dir.1),
-                speed_horizontal: HorizontalSpeed::from_raw(speed.0, speed.1),
-                speed_vertical: VerticalSpeed::from_raw(vs),
-                latitude: Angle::from_raw(lat),
-                longitude: Angle::from_raw(lon),
-                altitude_baro: Altitude::from_raw(baro),
-                altitude_geo: Altitude::from_raw(geo),
-                height: Altitude::from_raw(height),
-                horiz_accuracy: HorizontalAccuracy::new(acc.0).unwrap(),
-                vert_accuracy: VerticalAccuracy::new(acc.1).unwrap(),
-                baro_accuracy: VerticalAccuracy::new(acc.2).unwrap(),
-                speed_accuracy: SpeedAccuracy::new(acc.3).unwrap(),
-                ts_accuracy: TimestampAccuracy::new(acc.4).unwrap(),
-                timestamp: TenthsAfterHour::from_raw(acc.5),
-                reserved: LocationReserved { flag, nibble, byte },
-            }
-            .into()
+            Location::default()
+                .with_protocol_version(v)
+                .with_status(Status::new(status).unwrap())
+                .with_height_type(HeightType::new(height_type).unwrap())
+                .with_direction(Direction::from_raw(dir.0, dir.1))
+                .with_speed_horizontal(HorizontalSpeed::from_raw(speed.0, speed.1))
+                .with_speed_vertical(VerticalSpeed::from_raw(vs))
+                .with_latitude(Angle::from_raw(lat))
+                .with_longitude(Angle::from_raw(lon))
+                .with_altitude_baro(Altitude::from_raw(baro))
+                .with_altitude_geo(Altitude::from_raw(geo))
+                .with_height(Altitude::from_raw(height))
+                .with_horiz_accuracy(HorizontalAccuracy::new(acc.0).unwrap())
+                .with_vert_accuracy(VerticalAccuracy::new(acc.1).unwrap())
+                .with_baro_accuracy(VerticalAccuracy::new(acc.2).unwrap())
+                .with_speed_accuracy(SpeedAccuracy::new(acc.3).unwrap())
+                .with_ts_accuracy(TimestampAccuracy::new(acc.4).unwrap())
+                .with_timestamp(TenthsAfterHour::from_raw(acc.5))
+                .with_reserved(LocationReserved::new(flag, nibble, byte).unwrap())
+                .into()
         },
     )
 }
@@ -78,14 +76,14 @@ fn auth_page() -> impl Strategy<Value = AuthPage> {
 }
 
 fn auth_raw() -> impl Strategy<Value = Message> {
-    (version(), 0u8..16, auth_page()).prop_map(|(v, t, page)| {
-        Authentication { protocol_version: v, auth_type: AuthType::new(t).unwrap(), page }.into()
-    })
+    (version(), 0u8..16, auth_page())
+        .prop_map(|(v, t, page)| Authentication::new(AuthType::new(t).unwrap(), page).with_protocol_version(v).into())
 }
 
 fn self_id_raw() -> impl Strategy<Value = Message> {
-    (version(), any::<u8>(), any::<[u8; 23]>())
-        .prop_map(|(v, t, desc)| SelfId { protocol_version: v, desc_type: DescType::new(t).unwrap(), desc }.into())
+    (version(), any::<u8>(), any::<[u8; 23]>()).prop_map(|(v, t, desc)| {
+        SelfId::default().with_protocol_version(v).with_desc_type(DescType::new(t).unwrap()).with_desc(desc).into()
+    })
 }
 
 fn system_raw() -> impl Strategy<Value = Message> {
@@ -94,30 +92,33 @@ fn system_raw() -> impl Strategy<Value = Message> {
     let rest = (0u8..16, 0u8..16, any::<u16>(), any::<u32>(), any::<u8>());
     (head, area, rest).prop_map(
         |((v, olt, ct, r1, lat, lon), (count, radius, ceiling, floor), (class, category, alt, ts, r24))| {
-            System {
-                protocol_version: v,
-                operator_location_type: OperatorLocationType::new(olt).unwrap(),
-                classification_type: ClassificationType::new(ct).unwrap(),
-                operator_latitude: Angle::from_raw(lat),
-                operator_longitude: Angle::from_raw(lon),
-                area_count: count,
-                area_radius: AreaRadius::from_raw(radius),
-                area_ceiling: Altitude::from_raw(ceiling),
-                area_floor: Altitude::from_raw(floor),
-                category_eu: CategoryEu::new(category).unwrap(),
-                class_eu: ClassEu::new(class).unwrap(),
-                operator_altitude_geo: Altitude::from_raw(alt),
-                timestamp: Since2019(ts),
-                reserved: (r1, r24),
-            }
-            .into()
+            System::default()
+                .with_protocol_version(v)
+                .with_operator_location_type(OperatorLocationType::new(olt).unwrap())
+                .with_classification_type(ClassificationType::new(ct).unwrap())
+                .with_operator_latitude(Angle::from_raw(lat))
+                .with_operator_longitude(Angle::from_raw(lon))
+                .with_area_count(count)
+                .with_area_radius(AreaRadius::from_raw(radius))
+                .with_area_ceiling(Altitude::from_raw(ceiling))
+                .with_area_floor(Altitude::from_raw(floor))
+                .with_category_eu(CategoryEu::new(category).unwrap())
+                .with_class_eu(ClassEu::new(class).unwrap())
+                .with_operator_altitude_geo(Altitude::from_raw(alt))
+                .with_timestamp(Since2019(ts))
+                .with_reserved(SystemReserved::new(r1, r24).unwrap())
+                .into()
         },
     )
 }
 
 fn operator_id_raw() -> impl Strategy<Value = Message> {
     (version(), any::<u8>(), any::<[u8; 20]>(), any::<[u8; 3]>()).prop_map(|(v, t, id, reserved)| {
-        OperatorId { protocol_version: v, operator_id_type: OperatorIdType::new(t).unwrap(), operator_id: id, reserved }
+        OperatorId::default()
+            .with_protocol_version(v)
+            .with_operator_id_type(OperatorIdType::new(t).unwrap())
+            .with_operator_id(id)
+            .with_reserved(reserved)
             .into()
     })
 }
@@ -182,26 +183,24 @@ fn location_input() -> impl Strategy<Value = LocationInput> {
 }
 
 fn build_location(i: &LocationInput) -> Location {
-    Location {
-        protocol_version: ProtocolVersion::default(),
-        status: Status::new(i.status).unwrap(),
-        height_type: HeightType::OVER_GROUND,
-        direction: Direction::from_degrees(i.direction).unwrap(),
-        speed_horizontal: HorizontalSpeed::from_metres_per_second(i.speed).unwrap(),
-        speed_vertical: VerticalSpeed::from_metres_per_second(i.vertical).unwrap(),
-        latitude: Angle::latitude("latitude", i.latitude).unwrap(),
-        longitude: Angle::longitude("longitude", i.longitude).unwrap(),
-        altitude_baro: Altitude::from_metres("altitude_baro", i.altitudes[0]).unwrap(),
-        altitude_geo: Altitude::from_metres("altitude_geo", i.altitudes[1]).unwrap(),
-        height: Altitude::from_metres("height", i.altitudes[2]).unwrap(),
-        horiz_accuracy: HorizontalAccuracy::from_metres(i.altitudes[0].abs()),
-        vert_accuracy: VerticalAccuracy::from_metres(i.altitudes[1].abs()),
-        baro_accuracy: VerticalAccuracy::METER_3,
-        speed_accuracy: SpeedAccuracy::from_metres_per_second(i.speed),
-        timestamp: TenthsAfterHour::from_seconds(i.seconds).unwrap(),
-        ts_accuracy: TimestampAccuracy::from_seconds(i.seconds / 2400.0),
-        reserved: LocationReserved::default(),
-    }
+    Location::default()
+        .with_protocol_version(ProtocolVersion::default())
+        .with_status(Status::new(i.status).unwrap())
+        .with_height_type(HeightType::OVER_GROUND)
+        .with_direction(Direction::from_degrees(i.direction).unwrap())
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(i.speed).unwrap())
+        .with_speed_vertical(VerticalSpeed::from_metres_per_second(i.vertical).unwrap())
+        .with_latitude(Angle::latitude("latitude", i.latitude).unwrap())
+        .with_longitude(Angle::longitude("longitude", i.longitude).unwrap())
+        .with_altitude_baro(Altitude::from_metres("altitude_baro", i.altitudes[0]).unwrap())
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", i.altitudes[1]).unwrap())
+        .with_height(Altitude::from_metres("height", i.altitudes[2]).unwrap())
+        .with_horiz_accuracy(HorizontalAccuracy::from_metres(i.altitudes[0].abs()))
+        .with_vert_accuracy(VerticalAccuracy::from_metres(i.altitudes[1].abs()))
+        .with_baro_accuracy(VerticalAccuracy::METER_3)
+        .with_speed_accuracy(SpeedAccuracy::from_metres_per_second(i.speed))
+        .with_timestamp(TenthsAfterHour::from_seconds(i.seconds).unwrap())
+        .with_ts_accuracy(TimestampAccuracy::from_seconds(i.seconds / 2400.0))
 }
 
 #[derive(Debug, Clone)]
@@ -228,22 +227,20 @@ fn system_input() -> impl Strategy<Value = SystemInput> {
 }
 
 fn build_system(i: &SystemInput) -> System {
-    System {
-        protocol_version: ProtocolVersion::default(),
-        operator_location_type: OperatorLocationType::LIVE_GNSS,
-        classification_type: ClassificationType::EU,
-        operator_latitude: Angle::latitude("operator_latitude", i.latitude).unwrap(),
-        operator_longitude: Angle::longitude("operator_longitude", i.longitude).unwrap(),
-        area_count: i.count,
-        area_radius: AreaRadius::from_metres(i.radius).unwrap(),
-        area_ceiling: Altitude::from_metres("area_ceiling", i.altitudes[0]).unwrap(),
-        area_floor: Altitude::from_metres("area_floor", i.altitudes[1]).unwrap(),
-        category_eu: CategoryEu::OPEN,
-        class_eu: ClassEu::CLASS_1,
-        operator_altitude_geo: Altitude::from_metres("operator_altitude_geo", i.altitudes[2]).unwrap(),
-        timestamp: Since2019(i.timestamp),
-        reserved: (0, 0),
-    }
+    System::default()
+        .with_protocol_version(ProtocolVersion::default())
+        .with_operator_location_type(OperatorLocationType::LIVE_GNSS)
+        .with_classification_type(ClassificationType::EU)
+        .with_operator_latitude(Angle::latitude("operator_latitude", i.latitude).unwrap())
+        .with_operator_longitude(Angle::longitude("operator_longitude", i.longitude).unwrap())
+        .with_area_count(i.count)
+        .with_area_radius(AreaRadius::from_metres(i.radius).unwrap())
+        .with_area_ceiling(Altitude::from_metres("area_ceiling", i.altitudes[0]).unwrap())
+        .with_area_floor(Altitude::from_metres("area_floor", i.altitudes[1]).unwrap())
+        .with_category_eu(CategoryEu::OPEN)
+        .with_class_eu(ClassEu::CLASS_1)
+        .with_operator_altitude_geo(Altitude::from_metres("operator_altitude_geo", i.altitudes[2]).unwrap())
+        .with_timestamp(Since2019(i.timestamp))
 }
 
 /// Printable ASCII text of at most `max` bytes.
@@ -330,31 +327,31 @@ proptest! {
             return Err(TestCaseError::fail("not a location"));
         };
         // Sentinels in, sentinels out.
-        prop_assert_eq!(l.direction.degrees().is_none(), i.direction == 361.0);
-        prop_assert_eq!(l.speed_horizontal.metres_per_second().is_none(), i.speed == 255.0);
-        prop_assert_eq!(l.speed_vertical.metres_per_second().is_none(), i.vertical == 63.0);
-        prop_assert_eq!(l.timestamp.seconds().is_none(), i.seconds == 65535.0);
-        if let Some(d) = l.direction.degrees() {
+        prop_assert_eq!(l.direction().degrees().is_none(), i.direction == 361.0);
+        prop_assert_eq!(l.speed_horizontal().metres_per_second().is_none(), i.speed == 255.0);
+        prop_assert_eq!(l.speed_vertical().metres_per_second().is_none(), i.vertical == 63.0);
+        prop_assert_eq!(l.timestamp().seconds().is_none(), i.seconds == 65535.0);
+        if let Some(d) = l.direction().degrees() {
             // 1° steps, and 360° is sent as 0°.
             let distance = (d - i.direction).abs();
             prop_assert!(distance.min(360.0 - distance) <= 0.5, "{} → {}", i.direction, d);
             prop_assert!(d < 360.0);
         }
-        if let Some(v) = l.speed_horizontal.metres_per_second() {
+        if let Some(v) = l.speed_horizontal().metres_per_second() {
             let step = if i.speed <= 63.75 { 0.25 } else { 0.75 };
             prop_assert!(within_half_step(v as f64, i.speed as f64, step, 1e-4), "{} → {}", i.speed, v);
         }
-        if let Some(v) = l.speed_vertical.metres_per_second() {
+        if let Some(v) = l.speed_vertical().metres_per_second() {
             prop_assert!(within_half_step(v as f64, i.vertical as f64, 0.5, 1e-5), "{} → {}", i.vertical, v);
         }
-        if let Some(t) = l.timestamp.seconds() {
+        if let Some(t) = l.timestamp().seconds() {
             // binary32: seconds·10 near 36000 is off by up to 2^-9.
             prop_assert!(within_half_step(t as f64, i.seconds as f64, 0.1, 5e-4), "{} → {}", i.seconds, t);
         }
         // binary64: degrees·1e7 is exact to ~2e-7 of a unit.
-        prop_assert!(within_half_step(l.latitude.degrees(), i.latitude, 1e-7, 1e-13));
-        prop_assert!(within_half_step(l.longitude.degrees(), i.longitude, 1e-7, 1e-13));
-        for (a, m) in [l.altitude_baro, l.altitude_geo, l.height].into_iter().zip(i.altitudes) {
+        prop_assert!(within_half_step(l.latitude().degrees(), i.latitude, 1e-7, 1e-13));
+        prop_assert!(within_half_step(l.longitude().degrees(), i.longitude, 1e-7, 1e-13));
+        for (a, m) in [l.altitude_baro(), l.altitude_geo(), l.height()].into_iter().zip(i.altitudes) {
             // −1000 m is the sentinel, so only inputs that round to it have no value.
             match a.metres() {
                 Some(out) => prop_assert!(within_half_step(out as f64, m as f64, 0.5, 4e-3), "{} → {}", m, out),
@@ -368,15 +365,15 @@ proptest! {
         let Ok(Message::System(d)) = Message::decode(&build_system(&s).encode()) else {
             return Err(TestCaseError::fail("not a system message"));
         };
-        prop_assert!(within_half_step(d.operator_latitude.degrees(), s.latitude, 1e-7, 1e-13));
-        prop_assert!(within_half_step(d.operator_longitude.degrees(), s.longitude, 1e-7, 1e-13));
+        prop_assert!(within_half_step(d.operator_latitude().degrees(), s.latitude, 1e-7, 1e-13));
+        prop_assert!(within_half_step(d.operator_longitude().degrees(), s.longitude, 1e-7, 1e-13));
         // The reference truncates the radius to 10 m (2549 → 2540).
-        let radius = d.area_radius.metres() as u32;
+        let radius = d.area_radius().metres() as u32;
         prop_assert!(radius <= s.radius && s.radius < radius + 10, "{} → {}", s.radius, radius);
-        for (a, m) in [d.area_ceiling, d.area_floor, d.operator_altitude_geo].into_iter().zip(s.altitudes) {
+        for (a, m) in [d.area_ceiling(), d.area_floor(), d.operator_altitude_geo()].into_iter().zip(s.altitudes) {
             prop_assert!(within_half_step(a.wire_metres() as f64, m as f64, 0.5, 4e-3), "{} → {:?}", m, a);
         }
-        prop_assert_eq!((d.timestamp, d.area_count), (Since2019(s.timestamp), s.count));
+        prop_assert_eq!((d.timestamp(), d.area_count()), (Since2019(s.timestamp), s.count));
     }
 
     #[test]
@@ -398,7 +395,7 @@ proptest! {
             let view = serde_json::to_string(&MessageJson::from(&m)).unwrap();
             let back = from_json(&m, &view);
             // Lossless but for the one value with two wire forms.
-            let two_forms = matches!(&m, Message::Location(l) if l.speed_horizontal == HorizontalSpeed::from_raw(0, true));
+            let two_forms = matches!(&m, Message::Location(l) if l.speed_horizontal() == HorizontalSpeed::from_raw(0, true));
             if !two_forms {
                 prop_assert_eq!(&back, &m);
             }
@@ -482,15 +479,15 @@ fn speed_just_above_63_75_keeps_its_wire_form_through_json() {
     // (63.75, 64.125) m/s → multiplier 1, raw 0, which decodes as 63.75 m/s;
     // 63.75 m/s itself is multiplier 0, raw 255. JSON writes the first form as
     // the next binary32 above 63.75, so each comes back in its own form.
-    let m = Location { speed_horizontal: HorizontalSpeed::from_metres_per_second(64.0).unwrap(), ..Default::default() };
-    assert_eq!(m.speed_horizontal, HorizontalSpeed::from_raw(0, true));
+    let m = Location::default().with_speed_horizontal(HorizontalSpeed::from_metres_per_second(64.0).unwrap());
+    assert_eq!(m.speed_horizontal(), HorizontalSpeed::from_raw(0, true));
     let view = ridx::json::LocationJson::from(&m);
     assert_eq!(view.speed_horizontal, Some(f32::from_bits(63.75f32.to_bits() + 1)));
     let Message::Location(back) = from_json(&Message::from(m), &serde_json::to_string(&view).unwrap()) else {
         unreachable!()
     };
     assert_eq!(back, m);
-    let canonical = Location { speed_horizontal: HorizontalSpeed::from_raw(255, false), ..m };
+    let canonical = m.with_speed_horizontal(HorizontalSpeed::from_raw(255, false));
     let view = serde_json::to_string(&ridx::json::LocationJson::from(&canonical)).unwrap();
     let Message::Location(back) = from_json(&Message::from(canonical), &view) else { unreachable!() };
     assert_eq!(back, canonical);

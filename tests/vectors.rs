@@ -53,29 +53,28 @@ fn build(name: &str, input: &Map<String, Value>) -> Result<Message, EncodeError>
         }
         "Location" => {
             let f = |k: &str| f32_of(&input[k]);
-            Location {
-                protocol_version: ProtocolVersion::default(),
-                status: code(input, "Status", Status::try_from_i64)?,
-                height_type: code(input, "HeightType", HeightType::try_from_i64)?,
-                direction: Direction::from_degrees(f("Direction"))?,
-                speed_horizontal: HorizontalSpeed::from_metres_per_second(f("SpeedHorizontal"))?,
-                speed_vertical: VerticalSpeed::from_metres_per_second(f("SpeedVertical"))?,
-                latitude: Angle::latitude("latitude", input["Latitude"].as_f64().unwrap())?,
-                longitude: Angle::longitude("longitude", input["Longitude"].as_f64().unwrap())?,
-                altitude_baro: Altitude::from_metres("altitude_baro", f("AltitudeBaro"))?,
-                altitude_geo: Altitude::from_metres("altitude_geo", f("AltitudeGeo"))?,
-                height: Altitude::from_metres("height", f("Height"))?,
-                horiz_accuracy: code(input, "HorizAccuracy", HorizontalAccuracy::try_from_i64)?,
-                vert_accuracy: code(input, "VertAccuracy", VerticalAccuracy::try_from_i64)?,
-                baro_accuracy: VerticalAccuracy::try_from_i64(int_of(&input["BaroAccuracy"])).map_err(|_| {
+            Location::default()
+                .with_protocol_version(ProtocolVersion::default())
+                .with_status(code(input, "Status", Status::try_from_i64)?)
+                .with_height_type(code(input, "HeightType", HeightType::try_from_i64)?)
+                .with_direction(Direction::from_degrees(f("Direction"))?)
+                .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(f("SpeedHorizontal"))?)
+                .with_speed_vertical(VerticalSpeed::from_metres_per_second(f("SpeedVertical"))?)
+                .with_latitude(Angle::latitude("latitude", input["Latitude"].as_f64().unwrap())?)
+                .with_longitude(Angle::longitude("longitude", input["Longitude"].as_f64().unwrap())?)
+                .with_altitude_baro(Altitude::from_metres("altitude_baro", f("AltitudeBaro"))?)
+                .with_altitude_geo(Altitude::from_metres("altitude_geo", f("AltitudeGeo"))?)
+                .with_height(Altitude::from_metres("height", f("Height"))?)
+                .with_horiz_accuracy(code(input, "HorizAccuracy", HorizontalAccuracy::try_from_i64)?)
+                .with_vert_accuracy(code(input, "VertAccuracy", VerticalAccuracy::try_from_i64)?)
+                .with_baro_accuracy(VerticalAccuracy::try_from_i64(int_of(&input["BaroAccuracy"])).map_err(|_| {
                     EncodeError::OutOfRange { field: "baro_accuracy", value: 0.0, min: 0.0, max: 15.0, unknown: None }
-                })?,
-                speed_accuracy: code(input, "SpeedAccuracy", SpeedAccuracy::try_from_i64)?,
-                timestamp: TenthsAfterHour::from_seconds(f("TimeStamp"))?,
-                ts_accuracy: code(input, "TSAccuracy", TimestampAccuracy::try_from_i64)?,
-                reserved: Default::default(),
-            }
-            .into()
+                })?)
+                .with_speed_accuracy(code(input, "SpeedAccuracy", SpeedAccuracy::try_from_i64)?)
+                .with_timestamp(TenthsAfterHour::from_seconds(f("TimeStamp"))?)
+                .with_ts_accuracy(code(input, "TSAccuracy", TimestampAccuracy::try_from_i64)?)
+                .with_reserved(Default::default())
+                .into()
         }
         "Auth" => {
             let auth_type = code(input, "AuthType", AuthType::try_from_i64)?;
@@ -96,7 +95,7 @@ fn build(name: &str, input: &Map<String, Value>) -> Result<Message, EncodeError>
                     data[..23].try_into().unwrap(),
                 )?
             };
-            Authentication { protocol_version: ProtocolVersion::default(), auth_type, page }.into()
+            Authentication::new(auth_type, page).into()
         }
         "SelfID" => {
             let desc_type = code(input, "DescType", DescType::try_from_i64)?;
@@ -105,28 +104,29 @@ fn build(name: &str, input: &Map<String, Value>) -> Result<Message, EncodeError>
         }
         "System" => {
             let f = |k: &str| f32_of(&input[k]);
-            System {
-                protocol_version: ProtocolVersion::default(),
-                operator_location_type: code(input, "OperatorLocationType", OperatorLocationType::try_from_i64)?,
-                classification_type: code(input, "ClassificationType", ClassificationType::try_from_i64)?,
-                operator_latitude: Angle::latitude("operator_latitude", input["OperatorLatitude"].as_f64().unwrap())?,
-                operator_longitude: Angle::longitude(
+            System::default()
+                .with_protocol_version(ProtocolVersion::default())
+                .with_operator_location_type(code(input, "OperatorLocationType", OperatorLocationType::try_from_i64)?)
+                .with_classification_type(code(input, "ClassificationType", ClassificationType::try_from_i64)?)
+                .with_operator_latitude(Angle::latitude(
+                    "operator_latitude",
+                    input["OperatorLatitude"].as_f64().unwrap(),
+                )?)
+                .with_operator_longitude(Angle::longitude(
                     "operator_longitude",
                     input["OperatorLongitude"].as_f64().unwrap(),
-                )?,
-                area_count: int_of(&input["AreaCount"]) as u16,
-                area_radius: AreaRadius::from_metres(
+                )?)
+                .with_area_count(int_of(&input["AreaCount"]) as u16)
+                .with_area_radius(AreaRadius::from_metres(
                     u32::try_from(int_of(&input["AreaRadius"])).map_err(|_| bad("area_radius"))?,
-                )?,
-                area_ceiling: Altitude::from_metres("area_ceiling", f("AreaCeiling"))?,
-                area_floor: Altitude::from_metres("area_floor", f("AreaFloor"))?,
-                category_eu: code(input, "CategoryEU", CategoryEu::try_from_i64)?,
-                class_eu: code(input, "ClassEU", ClassEu::try_from_i64)?,
-                operator_altitude_geo: Altitude::from_metres("operator_altitude_geo", f("OperatorAltitudeGeo"))?,
-                timestamp: Since2019(int_of(&input["Timestamp"]) as u32),
-                reserved: (0, 0),
-            }
-            .into()
+                )?)
+                .with_area_ceiling(Altitude::from_metres("area_ceiling", f("AreaCeiling"))?)
+                .with_area_floor(Altitude::from_metres("area_floor", f("AreaFloor"))?)
+                .with_category_eu(code(input, "CategoryEU", CategoryEu::try_from_i64)?)
+                .with_class_eu(code(input, "ClassEU", ClassEu::try_from_i64)?)
+                .with_operator_altitude_geo(Altitude::from_metres("operator_altitude_geo", f("OperatorAltitudeGeo"))?)
+                .with_timestamp(Since2019(int_of(&input["Timestamp"]) as u32))
+                .into()
         }
         "OperatorID" => {
             let id_type = code(input, "OperatorIdType", OperatorIdType::try_from_i64)?;
@@ -201,14 +201,14 @@ fn uas_data(pack: &MessagePack) -> Value {
         match m {
             Message::BasicId(b) => {
                 // A Basic ID goes to the first slot whose stored IDType is NONE or its own.
-                let id = b.id_type.code();
+                let id = b.id_type().code();
                 let slot = basic.iter().position(|s| s.as_ref().is_none_or(|(t, _)| *t == 0 || *t == id));
                 if let Some(slot) = slot {
                     basic[slot] = Some((id, fields));
                 }
             }
             Message::Location(_) => (out["LocationValid"], out["Location"]) = (json!(1), fields),
-            Message::Authentication(a) => auth[a.page.number() as usize] = fields,
+            Message::Authentication(a) => auth[a.page().number() as usize] = fields,
             Message::SelfId(_) | Message::Extension(_) => (out["SelfIDValid"], out["SelfID"]) = (json!(1), fields),
             Message::System(_) => (out["SystemValid"], out["System"]) = (json!(1), fields),
             Message::OperatorId(_) => (out["OperatorIDValid"], out["OperatorID"]) = (json!(1), fields),

@@ -18,7 +18,7 @@ fuzz_target!(|data: [u8; 25]| {
             Ok(Message::Extension(e)) => {
                 assert!(Extension::is_marked(&bytes));
                 let expected = if carriage_type == 0x3 { Carriage::SelfId } else { Carriage::Native };
-                assert_eq!(e.carriage, expected);
+                assert_eq!(e.carriage(), expected);
                 assert_eq!(e.encode(), bytes);
             }
             Ok(other) => {

@@ -11,7 +11,6 @@
 
 use libfuzzer_sys::arbitrary::{self, Arbitrary};
 use libfuzzer_sys::fuzz_target;
-use ridx::location::LocationReserved;
 use ridx::wire::until_nul;
 use ridx::*;
 
@@ -319,32 +318,35 @@ fn round_trips(m: Message) {
 fuzz_target!(|input: Input| {
     let v = version(input.version);
     let [horiz, vert, baro, speed, ts] = input.accuracy;
-    let location = Location {
-        protocol_version: v,
-        status: code!(Status, input.status),
-        height_type: code!(HeightType, input.height_type),
-        direction: direction(input.direction),
-        speed_horizontal: speed_horizontal(input.speed_horizontal),
-        speed_vertical: speed_vertical(input.speed_vertical),
-        latitude: angle("latitude", 90.0, input.latitude),
-        longitude: angle("longitude", 180.0, input.longitude),
-        altitude_baro: altitude("altitude_baro", input.altitude_baro),
-        altitude_geo: altitude("altitude_geo", input.altitude_geo),
-        height: altitude("height", input.height),
-        horiz_accuracy: code!(HorizontalAccuracy, horiz),
-        vert_accuracy: code!(VerticalAccuracy, vert),
-        baro_accuracy: code!(VerticalAccuracy, baro),
-        speed_accuracy: code!(SpeedAccuracy, speed),
-        timestamp: timestamp(input.timestamp),
-        ts_accuracy: code!(TimestampAccuracy, ts),
-        // The reserved fields are public and unchecked: a nibble above 15 would
-        // be cut to 4 bits on the wire. Only values of the field's width are built.
-        reserved: LocationReserved {
-            flag: input.location_reserved.0,
-            nibble: input.location_reserved.1 & 0x0F,
-            byte: input.location_reserved.2,
-        },
-    };
+    let location = Location::default()
+        .with_protocol_version(v)
+        .with_status(code!(Status, input.status))
+        .with_height_type(code!(HeightType, input.height_type))
+        .with_direction(direction(input.direction))
+        .with_speed_horizontal(speed_horizontal(input.speed_horizontal))
+        .with_speed_vertical(speed_vertical(input.speed_vertical))
+        .with_latitude(angle("latitude", 90.0, input.latitude))
+        .with_longitude(angle("longitude", 180.0, input.longitude))
+        .with_altitude_baro(altitude("altitude_baro", input.altitude_baro))
+        .with_altitude_geo(altitude("altitude_geo", input.altitude_geo))
+        .with_height(altitude("height", input.height))
+        .with_horiz_accuracy(code!(HorizontalAccuracy, horiz))
+        .with_vert_accuracy(code!(VerticalAccuracy, vert))
+        .with_baro_accuracy(code!(VerticalAccuracy, baro))
+        .with_speed_accuracy(code!(SpeedAccuracy, speed))
+        .with_timestamp(timestamp(input.timestamp))
+        .with_ts_accuracy(code!(TimestampAccuracy, ts))
+        // Reserved bits are bounded: a nibble above 15 is refused, not cut.
+        .with_reserved(
+            match LocationReserved::new(input.location_reserved.0, input.location_reserved.1, input.location_reserved.2)
+            {
+                Ok(r) => r,
+                Err(e) => {
+                    assert!(input.location_reserved.1 > 15, "{e}");
+                    LocationReserved::default()
+                }
+            },
+        );
 
     let area_radius = match AreaRadius::from_metres(input.area_radius) {
         Ok(r) => {
@@ -358,22 +360,27 @@ fuzz_target!(|input: Input| {
             AreaRadius::default()
         }
     };
-    let system = System {
-        protocol_version: v,
-        operator_location_type: code!(OperatorLocationType, input.operator_location_type),
-        classification_type: code!(ClassificationType, input.classification_type),
-        operator_latitude: angle("operator_latitude", 90.0, input.operator_latitude),
-        operator_longitude: angle("operator_longitude", 180.0, input.operator_longitude),
-        area_count: input.area_count,
-        area_radius,
-        area_ceiling: altitude("area_ceiling", input.area_ceiling),
-        area_floor: altitude("area_floor", input.area_floor),
-        category_eu: code!(CategoryEu, input.category_eu),
-        class_eu: code!(ClassEu, input.class_eu),
-        operator_altitude_geo: altitude("operator_altitude_geo", input.operator_altitude_geo),
-        timestamp: Since2019(input.system_timestamp),
-        reserved: (input.system_reserved.0 & 0x07, input.system_reserved.1),
-    };
+    let system = System::default()
+        .with_protocol_version(v)
+        .with_operator_location_type(code!(OperatorLocationType, input.operator_location_type))
+        .with_classification_type(code!(ClassificationType, input.classification_type))
+        .with_operator_latitude(angle("operator_latitude", 90.0, input.operator_latitude))
+        .with_operator_longitude(angle("operator_longitude", 180.0, input.operator_longitude))
+        .with_area_count(input.area_count)
+        .with_area_radius(area_radius)
+        .with_area_ceiling(altitude("area_ceiling", input.area_ceiling))
+        .with_area_floor(altitude("area_floor", input.area_floor))
+        .with_category_eu(code!(CategoryEu, input.category_eu))
+        .with_class_eu(code!(ClassEu, input.class_eu))
+        .with_operator_altitude_geo(altitude("operator_altitude_geo", input.operator_altitude_geo))
+        .with_timestamp(Since2019(input.system_timestamp))
+        .with_reserved(match SystemReserved::new(input.system_reserved.0, input.system_reserved.1) {
+            Ok(r) => r,
+            Err(e) => {
+                assert!(input.system_reserved.0 > 7, "{e}");
+                SystemReserved::default()
+            }
+        });
 
     let id_type = code!(IdType, input.id_type);
     let uas_id = if id_type.is_text() {
@@ -382,18 +389,18 @@ fuzz_target!(|input: Input| {
         UasId(input.binary_uas_id)
     };
     let mut basic_id = BasicId::new(id_type, code!(UaType, input.ua_type), uas_id);
-    basic_id.protocol_version = v;
-    basic_id.reserved = input.basic_id_reserved;
+    basic_id.set_protocol_version(v);
+    basic_id.set_reserved(input.basic_id_reserved);
 
     let desc_type = code!(DescType, input.desc_type);
     let self_id = text("desc", 23, &input.desc, SelfId::from_text(desc_type, &input.desc), SelfId::text)
-        .map(|m| SelfId { protocol_version: v, ..m })
+        .map(|m| m.with_protocol_version(v))
         .unwrap_or_default();
 
     let operator_id_type = code!(OperatorIdType, input.operator_id_type);
     let built = OperatorId::from_text(operator_id_type, &input.operator_id);
     let operator_id = text("operator_id", 20, &input.operator_id, built, OperatorId::text)
-        .map(|m| OperatorId { protocol_version: v, reserved: input.operator_id_reserved, ..m })
+        .map(|m| m.with_protocol_version(v).with_reserved(input.operator_id_reserved))
         .unwrap_or_default();
 
     let page = if input.page % 16 == 0 {
@@ -427,7 +434,7 @@ fuzz_target!(|input: Input| {
         }
     };
     let page = page.unwrap_or_else(|| AuthPage::other(1, input.auth_data).expect("page 1 is valid"));
-    let authentication = Authentication { protocol_version: v, auth_type: code!(AuthType, input.auth_type), page };
+    let authentication = Authentication::new(code!(AuthType, input.auth_type), page).with_protocol_version(v);
 
     let reserved = match ReservedMessage::new(input.reserved_type, v, input.reserved_payload) {
         Ok(m) => {

@@ -51,7 +51,7 @@ pub struct Assembled {
 /// The rule of `spec/extension.md` §4: an extension qualifies a Location only
 /// if it names that Location's timestamp and the aircraft's Basic ID.
 pub fn pairs_with(extension: &Extension, location: &Location, basic_ids: &[BasicId]) -> ExtensionUse {
-    if extension.body.location_timestamp != location.timestamp.raw() {
+    if extension.body().location_timestamp != location.timestamp().raw() {
         return ExtensionUse::StaleLocation;
     }
     // With two Basic IDs the check is over the first one sent (spec/extension.md).
@@ -91,15 +91,15 @@ pub fn assemble(messages: &[Message], frame: &LocalFrame, observed_interval_s: O
         }
     }
     let location = location?;
-    let [east, north] = frame.to_local(location.latitude.degrees(), location.longitude.degrees())?;
+    let [east, north] = frame.to_local(location.latitude().degrees(), location.longitude().degrees())?;
     let mut state = AircraftState::at(east, north, Source::Location);
-    state.position.value.lat_lon_deg = Some((location.latitude.degrees(), location.longitude.degrees()));
-    state.airborne = location.status != Status::GROUND;
-    let speed = location.speed_horizontal.metres_per_second().map(f64::from);
+    state.position.value.lat_lon_deg = Some((location.latitude().degrees(), location.longitude().degrees()));
+    state.airborne = location.status() != Status::GROUND;
+    let speed = location.speed_horizontal().metres_per_second().map(f64::from);
     if let Some(speed) = speed {
         state = state.with_speed(speed, Source::Location);
     }
-    if let Some(bound) = location.horiz_accuracy.bound_metres() {
+    if let Some(bound) = location.horiz_accuracy().bound_metres() {
         state = state.with_accuracy_bound(bound as f64, Source::Location);
     }
 
@@ -107,7 +107,7 @@ pub fn assemble(messages: &[Message], frame: &LocalFrame, observed_interval_s: O
     if let Some(e) = extension {
         used = pairs_with(&e, &location, &basic_ids[..basic_id_count]);
         if used == ExtensionUse::Paired {
-            let body = e.body;
+            let body = e.body();
             if let Some(size) = body.airframe_size {
                 state = state.with_airframe(
                     size.metres(),
@@ -121,7 +121,7 @@ pub fn assemble(messages: &[Message], frame: &LocalFrame, observed_interval_s: O
             if let Some(interval) = body.interval {
                 state = state.with_interval(interval.seconds(), Source::Extension);
             }
-            let direction = location.direction.degrees().filter(|d| *d <= 360.0);
+            let direction = location.direction().degrees().filter(|d| *d <= 360.0);
             if let (true, Some(speed), Some(direction)) = (body.candidate.declares_track(), speed, direction) {
                 let v = crate::unmac::Velocity::from_speed_direction(speed, direction as f64);
                 state = state.with_velocity(v.east_mps, v.north_mps, Source::Location);
@@ -145,22 +145,20 @@ mod tests {
 
     fn aircraft(lat: f64, candidate: Option<Candidate>, timestamp_offset: u16) -> [Message; 3] {
         let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"SN-1").unwrap());
-        let location = Location {
-            status: Status::AIRBORNE,
-            latitude: Angle::latitude("latitude", lat).unwrap(),
-            longitude: Angle::longitude("longitude", 4.0).unwrap(),
-            speed_horizontal: HorizontalSpeed::from_metres_per_second(10.0).unwrap(),
-            direction: Direction::from_degrees(0.0).unwrap(),
-            horiz_accuracy: HorizontalAccuracy::METER_3,
-            timestamp: TenthsAfterHour::from_raw(100),
-            ..Default::default()
-        };
+        let location = Location::default()
+            .with_status(Status::AIRBORNE)
+            .with_latitude(Angle::latitude("latitude", lat).unwrap())
+            .with_longitude(Angle::longitude("longitude", 4.0).unwrap())
+            .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(10.0).unwrap())
+            .with_direction(Direction::from_degrees(0.0).unwrap())
+            .with_horiz_accuracy(HorizontalAccuracy::METER_3)
+            .with_timestamp(TenthsAfterHour::from_raw(100));
         let body = ExtensionBody {
             airframe_size: Some(AirframeSize::from_metres(1.2).unwrap()),
             horizontal_error: Some(PositionError::from_metres(0.5).unwrap()),
             interval: Some(BroadcastInterval::from_seconds(0.1).unwrap()),
             location_timestamp: 100 + timestamp_offset,
-            uas_id_check: uas_id_check(&basic_id.uas_id.0),
+            uas_id_check: uas_id_check(&basic_id.uas_id().0),
             ..ExtensionBody::new(candidate.unwrap_or(Candidate::Two))
         };
         let extension: Message = Extension::new(Carriage::SelfId, body).into();
@@ -226,8 +224,8 @@ mod tests {
                         airframe_size: size.map(|cm| AirframeSize::from_cm(cm).unwrap()),
                         horizontal_error: sigma.map(|mm| PositionError::from_mm(mm).unwrap()),
                         interval: interval.map(|u| BroadcastInterval::from_units(u).unwrap()),
-                        location_timestamp: location.timestamp.raw(),
-                        uas_id_check: uas_id_check(&basic_id.uas_id.0),
+                        location_timestamp: location.timestamp().raw(),
+                        uas_id_check: uas_id_check(&basic_id.uas_id().0),
                         ..ExtensionBody::new(Candidate::from_code(candidate).unwrap())
                     };
                     messages.push(Extension::new(Carriage::SelfId, body).into());

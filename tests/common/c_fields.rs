@@ -10,39 +10,39 @@ pub fn c_fields(m: &Message) -> Value {
     match m {
         Message::BasicId(m) => {
             let mut c_array = [0u8; 21];
-            if m.id_type.is_text() {
-                let text = m.uas_id.text();
+            if m.id_type().is_text() {
+                let text = m.uas_id_text();
                 c_array[..text.len()].copy_from_slice(text);
             } else {
                 // decodeBasicIDMessage memcpy's 21 bytes: UASID[20] is wire byte 22.
-                c_array[..20].copy_from_slice(&m.uas_id.0);
-                c_array[20] = m.reserved[0];
+                c_array[..20].copy_from_slice(&m.uas_id().0);
+                c_array[20] = m.reserved()[0];
             }
             json!({
-                "UAType": m.ua_type.code(), "IDType": m.id_type.code(),
+                "UAType": m.ua_type().code(), "IDType": m.id_type().code(),
                 "UASID": ridx::json::latin1(ridx::wire::until_nul(&c_array)),
                 "UASID_hex": ridx::json::hex(&c_array),
             })
         }
         Message::Location(m) => json!({
-            "Status": m.status.code(), "Direction": m.direction.wire_degrees(),
-            "SpeedHorizontal": m.speed_horizontal.wire_metres_per_second(),
-            "SpeedVertical": m.speed_vertical.wire_metres_per_second(),
-            "Latitude": m.latitude.degrees(), "Longitude": m.longitude.degrees(),
-            "AltitudeBaro": m.altitude_baro.wire_metres(), "AltitudeGeo": m.altitude_geo.wire_metres(),
-            "HeightType": m.height_type.code(), "Height": m.height.wire_metres(),
-            "HorizAccuracy": m.horiz_accuracy.code(), "VertAccuracy": m.vert_accuracy.code(),
-            "BaroAccuracy": m.baro_accuracy.code(), "SpeedAccuracy": m.speed_accuracy.code(),
-            "TSAccuracy": m.ts_accuracy.code(),
-            "TimeStamp": m.timestamp.seconds().unwrap_or(65535.0),
+            "Status": m.status().code(), "Direction": m.direction().wire_degrees(),
+            "SpeedHorizontal": m.speed_horizontal().wire_metres_per_second(),
+            "SpeedVertical": m.speed_vertical().wire_metres_per_second(),
+            "Latitude": m.latitude().degrees(), "Longitude": m.longitude().degrees(),
+            "AltitudeBaro": m.altitude_baro().wire_metres(), "AltitudeGeo": m.altitude_geo().wire_metres(),
+            "HeightType": m.height_type().code(), "Height": m.height().wire_metres(),
+            "HorizAccuracy": m.horiz_accuracy().code(), "VertAccuracy": m.vert_accuracy().code(),
+            "BaroAccuracy": m.baro_accuracy().code(), "SpeedAccuracy": m.speed_accuracy().code(),
+            "TSAccuracy": m.ts_accuracy().code(),
+            "TimeStamp": m.timestamp().seconds().unwrap_or(65535.0),
         }),
         Message::Authentication(m) => {
             let mut data = [0u8; 24];
-            data[..m.page.data().len()].copy_from_slice(m.page.data());
+            data[..m.page().data().len()].copy_from_slice(m.page().data());
             let mut v = json!({
-                "DataPage": m.page.number(), "AuthType": m.auth_type.code(), "AuthData": ridx::json::hex(&data),
+                "DataPage": m.page().number(), "AuthType": m.auth_type().code(), "AuthData": ridx::json::hex(&data),
             });
-            if let Some(h) = m.page.header() {
+            if let Some(h) = m.page().header() {
                 v["LastPageIndex"] = json!(h.last_page_index);
                 v["Length"] = json!(h.length);
                 v["Timestamp"] = json!(h.timestamp.0);
@@ -52,22 +52,22 @@ pub fn c_fields(m: &Message) -> Value {
         Message::SelfId(m) => {
             let mut c_array = [0u8; 24];
             c_array[..m.text().len()].copy_from_slice(m.text());
-            json!({"DescType": m.desc_type.code(), "Desc": ridx::json::latin1(m.text()), "Desc_hex": ridx::json::hex(&c_array)})
+            json!({"DescType": m.desc_type().code(), "Desc": ridx::json::latin1(m.text()), "Desc_hex": ridx::json::hex(&c_array)})
         }
         Message::System(m) => json!({
-            "OperatorLocationType": m.operator_location_type.code(),
-            "ClassificationType": m.classification_type.code(),
-            "OperatorLatitude": m.operator_latitude.degrees(), "OperatorLongitude": m.operator_longitude.degrees(),
-            "AreaCount": m.area_count, "AreaRadius": m.area_radius.metres(),
-            "AreaCeiling": m.area_ceiling.wire_metres(), "AreaFloor": m.area_floor.wire_metres(),
-            "CategoryEU": m.category_eu.code(), "ClassEU": m.class_eu.code(),
-            "OperatorAltitudeGeo": m.operator_altitude_geo.wire_metres(), "Timestamp": m.timestamp.0,
+            "OperatorLocationType": m.operator_location_type().code(),
+            "ClassificationType": m.classification_type().code(),
+            "OperatorLatitude": m.operator_latitude().degrees(), "OperatorLongitude": m.operator_longitude().degrees(),
+            "AreaCount": m.area_count(), "AreaRadius": m.area_radius().metres(),
+            "AreaCeiling": m.area_ceiling().wire_metres(), "AreaFloor": m.area_floor().wire_metres(),
+            "CategoryEU": m.category_eu().code(), "ClassEU": m.class_eu().code(),
+            "OperatorAltitudeGeo": m.operator_altitude_geo().wire_metres(), "Timestamp": m.timestamp().0,
         }),
         Message::OperatorId(m) => {
             let mut c_array = [0u8; 21];
             c_array[..m.text().len()].copy_from_slice(m.text());
             json!({
-                "OperatorIdType": m.operator_id_type.code(),
+                "OperatorIdType": m.operator_id_type().code(),
                 "OperatorId": ridx::json::latin1(m.text()), "OperatorId_hex": ridx::json::hex(&c_array),
             })
         }

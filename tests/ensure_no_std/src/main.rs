@@ -18,7 +18,11 @@ fn build_and_decode(latitude: f64) -> u32 {
     let Ok(direction) = Direction::from_degrees(90.0) else { return 2 };
     let Ok(speed) = HorizontalSpeed::from_metres_per_second(12.0) else { return 3 };
     let location =
-        Location { status: Status::AIRBORNE, latitude, direction, speed_horizontal: speed, ..Default::default() };
+        Location::default()
+            .with_status(Status::AIRBORNE)
+            .with_latitude(latitude)
+            .with_direction(direction)
+            .with_speed_horizontal(speed);
     let bytes = location.encode();
     let Ok(Message::Location(back)) = Message::decode(&bytes) else { return 4 };
     let Ok(pack) = MessagePack::new(&[back.into()]) else { return 5 };
