@@ -175,10 +175,9 @@ pub(crate) fn text_slot<const N: usize>(field: &'static str, text: &[u8]) -> Res
 /// Test support: copies the bits of field `f` from `src` into `dst`.
 #[cfg(test)]
 pub(crate) fn copy_field(dst: &mut Bytes, src: &Bytes, f: FieldSpec) {
-    let mut bit = f.byte * 8 + f.bit as usize;
-    for _ in 0..f.width {
+    let start = f.byte * 8 + f.bit as usize;
+    for bit in start..start + f.width as usize {
         let (byte, shift) = (bit / 8, bit % 8);
         dst[byte] = (dst[byte] & !(1 << shift)) | (src[byte] & (1 << shift));
-        bit += 1;
     }
 }
