@@ -78,11 +78,8 @@ impl AuthPage {
         timestamp: Since2019,
         data: [u8; FIRST_PAGE_DATA_LEN],
     ) -> Result<Self, EncodeError> {
-        check_first(last_page_index, length).map_err(|e| match e {
-            DecodeError::OutOfRange { field, value, max } => {
-                EncodeError::OutOfRange { field, value: value as f64, min: 0.0, max: max as f64, unknown: None }
-            }
-            _ => EncodeError::Invalid { field: "auth", reason: "bad page 0" },
+        check_first(last_page_index, length).map_err(|PageZeroLimit { field, value, max }| {
+            EncodeError::OutOfRange { field, value: value as f64, min: 0.0, max: max as f64, unknown: None }
         })?;
         let mut padded = [0u8; PAGE_DATA_LEN];
         padded[..FIRST_PAGE_DATA_LEN].copy_from_slice(&data);
@@ -121,10 +118,23 @@ impl AuthPage {
 
 const NO_HEADER: FirstPageHeader = FirstPageHeader { last_page_index: 0, length: 0, timestamp: Since2019(0) };
 
-fn check_first(last_page_index: u8, length: u8) -> Result<(), DecodeError> {
+/// A page 0 limit that does not hold: the field, its value, its maximum.
+struct PageZeroLimit {
+    field: &'static str,
+    value: u32,
+    max: u32,
+}
+
+impl From<PageZeroLimit> for DecodeError {
+    fn from(PageZeroLimit { field, value, max }: PageZeroLimit) -> Self {
+        DecodeError::OutOfRange { field, value, max }
+    }
+}
+
+fn check_first(last_page_index: u8, length: u8) -> Result<(), PageZeroLimit> {
     // F3411 / reference `decodeAuthMessage`: "LastPageIndex < ODID_AUTH_MAX_PAGES".
     if last_page_index >= MAX_PAGES {
-        return Err(DecodeError::OutOfRange {
+        return Err(PageZeroLimit {
             field: "last_page_index",
             value: last_page_index as u32,
             max: MAX_PAGES as u32 - 1,
@@ -132,11 +142,7 @@ fn check_first(last_page_index: u8, length: u8) -> Result<(), DecodeError> {
     }
     // The announced length must fit in the pages announced.
     if length as u32 > max_length(last_page_index) {
-        return Err(DecodeError::OutOfRange {
-            field: "length",
-            value: length as u32,
-            max: max_length(last_page_index),
-        });
+        return Err(PageZeroLimit { field: "length", value: length as u32, max: max_length(last_page_index) });
     }
     Ok(())
 }
