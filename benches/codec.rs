@@ -97,6 +97,16 @@ fn pack(c: &mut Criterion) {
             b.iter(|| keep(MessagePack::decode(black_box(&bytes), black_box(mode))))
         });
     }
+    // A receiver's scratch pack, reused frame after frame: nothing is moved.
+    for (name, mode) in [("strict", PackMode::Strict), ("lenient", PackMode::Lenient)] {
+        let mut scratch = MessagePack::EMPTY;
+        group.bench_with_input(BenchmarkId::new("decode_into", name), &mode, |b, &mode| {
+            b.iter(|| {
+                keep(scratch.decode_into(black_box(&bytes), black_box(mode)));
+                black_box(&scratch);
+            })
+        });
+    }
     group.bench_function("encode", |b| b.iter(|| keep(black_box(&pack).encode())));
     group.finish();
 }
