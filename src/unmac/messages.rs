@@ -54,10 +54,12 @@ pub fn pairs_with(extension: &Extension, location: &Location, basic_ids: &[Basic
     if extension.body().location_timestamp != location.timestamp().raw() {
         return ExtensionUse::StaleLocation;
     }
-    // With two Basic IDs the check is over the first one sent (spec/extension.md).
-    match basic_ids.first() {
-        Some(b) if extension.qualifies(location, b) => ExtensionUse::Paired,
-        _ => ExtensionUse::OtherAircraft,
+    // spec/extension.md §3.3 rule 3: a match with any of the aircraft's Basic IDs
+    // (the sender uses the first it sends; a receiver cannot tell which that was).
+    if basic_ids.iter().any(|b| extension.qualifies(location, b)) {
+        ExtensionUse::Paired
+    } else {
+        ExtensionUse::OtherAircraft
     }
 }
 
@@ -181,6 +183,10 @@ mod tests {
         let mut other = aircraft(52.0, Some(Candidate::Two), 0);
         other[0] = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"SN-2").unwrap()).into();
         assert_eq!(assemble(&other, &frame, None).unwrap().extension, ExtensionUse::OtherAircraft);
+        // Two Basic IDs: the check may name either (spec/extension.md §3.3 rule 3).
+        let mut two = aircraft(52.0, Some(Candidate::Two), 0).to_vec();
+        two.insert(0, other[0]);
+        assert_eq!(assemble(&two, &frame, None).unwrap().extension, ExtensionUse::Paired);
         let no_direction = assemble(&aircraft(52.0, Some(Candidate::Two), 0), &frame, None).unwrap();
         assert!(no_direction.state.velocity.is_none(), "candidate 2 does not declare the track");
     }
