@@ -8,24 +8,27 @@
 //! Each aircraft is resolved once ([`AircraftTerms`]) and given a reach
 //! `h = d/2 + ε + V̂·Δt_max` (`V̂` its speed, or `|v|` when larger; `Δt_max`
 //! the fleet's largest interval), so that every pair radius is at most
-//! `h_i + h_j`. The grid's size unit is `2·max h` (with slack for
-//! rounding); cells are a quarter of it wide and half of it high, so a
-//! conflicting pair is at most 4 columns and 2 rows apart. Cells are
-//! counting-sorted row-major (start offsets and a permutation); each aircraft
-//! meets the rest of its own cell and the 4 cells to its right (one
-//! contiguous run), and 9 cells in each of the 2 rows above (one run each):
-//! half the neighbourhood, so each pair once. A branch-free pre-filter
+//! `h_i + h_j`: aircraft `p` need only look as far as `R_p = h_p + max h`
+//! (with slack for rounding). Cells are an eighth of `2·max h` wide and half
+//! of it high, counting-sorted row-major (start offsets and a permutation);
+//! each aircraft meets the rest of its own row up to `x_p + R_p` (one
+//! contiguous run) and, in each row above within `R_p`, the columns of the
+//! chord of its disc of radius `R_p` at that row's lower edge (one run each):
+//! half the neighbourhood, so each pair once. A pre-filter
 //! `d² ≤ (h_i + h_j)²` over each run picks the candidates; only those get the
-//! exact radius and the square root. When the fleet spreads so far that the
-//! grid would exceed `N + 16` cells, cells grow (and the stencil shrinks to
-//! the columns and rows still needed); in the extreme a single cell is plain
+//! exact radius and the square root. Per-aircraft values (positions, reaches,
+//! the terms of the exact radius, Candidate 3's velocity) are stored in grid
+//! order, so a run reads memory in sequence. For Candidate 3 a receding pair
+//! (`Δp·Δv ≥ 0`) has a mobility term of exactly 0, found without the root and
+//! the division. When the fleet spreads so far that the grid would exceed
+//! `4N + 16` cells, cells grow; in the extreme a single cell is plain
 //! all-pairs.
 
 use alloc::vec;
 use alloc::vec::Vec;
 
 use super::params::Parameters;
-use super::radius::{AircraftTerms, Profile, combine_inline, distance_m, pair_radius, with_profile};
+use super::radius::{AircraftTerms, Profile, distance_m, pair_radius, with_profile};
 use super::state::AircraftState;
 
 /// One conflicting pair, `i < j` (indices into the input slice).
@@ -81,17 +84,18 @@ struct Exact {
     localization: f64,
     speed: f64,
     interval: f64,
+    /// Velocity (Candidate 3 with a known velocity; else unused).
+    vx: f64,
+    vy: f64,
     /// Index into the input slice.
     orig: usize,
-    /// Index into the resolved terms.
-    term: usize,
     /// Candidate 3 with a known velocity: the radius needs the closing speed.
     directional: bool,
 }
 
-/// Columns per cell size: a pair's cells are at most `KX` columns apart.
-const KX: usize = 4;
-/// Rows per cell size: a pair's cells are at most `KY` rows apart.
+/// Cells per size unit across: a cell is `size/KX` wide.
+const KX: usize = 8;
+/// Cells per size unit up: a cell is `size/KY` high.
 const KY: usize = 2;
 /// Relative slack of each aircraft's reach in the pre-filter: covers
 /// rounding in the reaches and in Candidate 3's closing speed.
@@ -111,188 +115,256 @@ pub fn scan_each(profile: Profile, states: &[AircraftState], params: &Parameters
 /// dispatch is compiled for a constant profile.
 #[inline(always)]
 fn scan_profile(profile: Profile, states: &[AircraftState], params: &Parameters, mut f: impl FnMut(Conflict)) {
-    let ids: Vec<usize> = (0..states.len()).filter(|&i| eligible(&states[i])).collect();
-    let n = ids.len();
-    if n < 2 {
-        return;
+    if let Some(g) = Grid::build(profile, states, params) {
+        let mut block = [0u8; BLOCK];
+        g.search_rows(profile, 0..g.ny, &mut block, &mut f);
     }
-    // Each aircraft resolved once, for this profile.
-    let terms: Vec<AircraftTerms> =
-        ids.iter().map(|&i| AircraftTerms::resolve_inline(profile, &states[i], params)).collect();
+}
 
-    // Per-aircraft reach `h = d/2 + ε + V̂·Δt_max` (V̂ = speed, or |v| when
-    // larger): every pair radius is at most `h_i + h_j`, so the largest one
-    // is at most `2·max h` and the grid's cell is that.
-    let dt_max = terms.iter().fold(0.0f64, |m, t| m.max(t.interval_s));
-    let reach: Vec<f64> =
-        terms.iter().map(|t| t.airframe_m * 0.5 + t.localization_m + t.speed_bound() * dt_max).collect();
-    let h_max = reach.iter().fold(0.0f64, |m, &h| m.max(h));
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for t in &terms {
-        x0 = x0.min(t.position[0]);
-        x1 = x1.max(t.position[0]);
-        y0 = y0.min(t.position[1]);
-        y1 = y1.max(t.position[1]);
-    }
-    let r_max = 2.0 * h_max;
-    let (ex, ey) = (x1 - x0, y1 - y0);
-    let mag = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs());
-    // Slack for rounding in the radius and in the cell index.
-    let size = r_max * (1.0 + 1e-12) + mag * 1e-12 + 1e-9;
-    // Cells `size/KX` wide and `size/KY` high: a conflicting pair is at most
-    // KX columns and KY rows apart. Narrow cells make the runs scanned per
-    // aircraft a tighter fit to the disc of radius `size`.
-    let (mut w, mut hgt) = (size / KX as f64, size / KY as f64);
-    let cap = (n + 16) as f64;
-    let (nx, ny) = if !(ex.is_finite() && ey.is_finite() && w.is_finite() && hgt.is_finite() && w > 0.0) {
-        (1, 1)
-    } else {
-        loop {
-            let fx = libm::floor(ex / w) + 1.0;
-            let fy = libm::floor(ey / hgt) + 1.0;
-            if fx * fy <= cap {
-                break (fx as usize, fy as usize);
-            }
-            let grow = libm::sqrt(fx * fy / cap) * 1.01;
-            w *= grow;
-            hgt *= grow;
+/// The fleet of one profile sorted into cells, in struct-of-arrays form.
+struct Grid {
+    /// Position, reach (slacked) and search radius per aircraft, grid order.
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    hs: Vec<f64>,
+    rs: Vec<f64>,
+    exact: Vec<Exact>,
+    /// Cell start offsets, row-major, `nx·ny + 1` entries.
+    start: Vec<usize>,
+    nx: usize,
+    ny: usize,
+    x0: f64,
+    y0: f64,
+    w: f64,
+    hgt: f64,
+    /// Absolute slack for rounding in coordinates (m).
+    slack: f64,
+}
+
+impl Grid {
+    /// Resolve each eligible aircraft once and sort them into cells;
+    /// `None` when fewer than two aircraft take part.
+    #[inline(always)]
+    fn build(profile: Profile, states: &[AircraftState], params: &Parameters) -> Option<Self> {
+        let ids: Vec<usize> = (0..states.len()).filter(|&i| eligible(&states[i])).collect();
+        let n = ids.len();
+        if n < 2 {
+            return None;
         }
-    };
-    let cell_of = |t: &AircraftTerms| -> (usize, usize) {
-        let ix = (((t.position[0] - x0) / w) as usize).min(nx - 1);
-        let iy = (((t.position[1] - y0) / hgt) as usize).min(ny - 1);
-        (ix, iy)
-    };
+        // Each aircraft resolved once, for this profile.
+        let terms: Vec<AircraftTerms> =
+            ids.iter().map(|&i| AircraftTerms::resolve_inline(profile, &states[i], params)).collect();
 
-    // Counting sort into cells, row-major: cell start offsets and the
-    // permutation (no per-cell vectors).
-    let cells = nx * ny;
-    let mut start = vec![0usize; cells + 1];
-    let keys: Vec<usize> = terms
-        .iter()
-        .map(|t| {
-            let (ix, iy) = cell_of(t);
-            iy * nx + ix
-        })
-        .collect();
-    for &k in &keys {
-        start[k + 1] += 1;
-    }
-    for c in 0..cells {
-        start[c + 1] += start[c];
-    }
-    let mut fill = start.clone();
-    let mut order = vec![0usize; n];
-    for (t, &k) in keys.iter().enumerate() {
-        order[fill[k]] = t;
-        fill[k] += 1;
-    }
-    drop(fill);
-    drop(keys);
-
-    // Struct of arrays in grid order: the pre-filter reads x, y and h only.
-    let xs: Vec<f64> = order.iter().map(|&t| terms[t].position[0]).collect();
-    let ys: Vec<f64> = order.iter().map(|&t| terms[t].position[1]).collect();
-    let hs: Vec<f64> = order.iter().map(|&t| reach[t] * REACH_SLACK + REACH_FLOOR).collect();
-    let directional = profile.uses_direction();
-    let exact: Vec<Exact> = order
-        .iter()
-        .map(|&t| Exact {
-            airframe: terms[t].airframe_m,
-            localization: terms[t].localization_m,
-            speed: terms[t].speed_mps,
-            interval: terms[t].interval_s,
-            orig: ids[t],
-            term: t,
-            directional: directional && terms[t].velocity.is_some(),
-        })
-        .collect();
-
-    // The exact test of one pair that passed the pre-filter.
-    let mut test = |p: usize, q: usize| {
-        // The same operations as `distance_m`: bit-identical distance.
-        let dx = xs[q] - xs[p];
-        let dy = ys[q] - ys[p];
-        let d2 = dx * dx + dy * dy;
-        let (ep, eq) = (&exact[p], &exact[q]);
-        // Same operations, in the same order, as `combine`: bit-identical radius.
-        let interval = if eq.interval > ep.interval { eq.interval } else { ep.interval };
-        let static_m = (ep.airframe + eq.airframe) * 0.5 + (ep.localization + eq.localization);
-        let r = if directional && ep.directional && eq.directional {
-            let (ta, tb) = if ep.orig < eq.orig { (ep.term, eq.term) } else { (eq.term, ep.term) };
-            combine_inline(profile, &terms[ta], &terms[tb]).radius_m
+        // Per-aircraft reach `h = d/2 + ε + V̂·Δt_max` (V̂ = speed, or |v| when
+        // larger): every pair radius is at most `h_i + h_j`.
+        let dt_max = terms.iter().fold(0.0f64, |m, t| m.max(t.interval_s));
+        let reach: Vec<f64> = terms
+            .iter()
+            .map(|t| (t.airframe_m * 0.5 + t.localization_m + t.speed_bound() * dt_max) * REACH_SLACK + REACH_FLOOR)
+            .collect();
+        let h_max = reach.iter().fold(0.0f64, |m, &h| m.max(h));
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for t in &terms {
+            x0 = x0.min(t.position[0]);
+            x1 = x1.max(t.position[0]);
+            y0 = y0.min(t.position[1]);
+            y1 = y1.max(t.position[1]);
+        }
+        let (ex, ey) = (x1 - x0, y1 - y0);
+        let mag = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs());
+        // Slack for rounding in the coordinates and the cell index.
+        let slack = mag * 1e-12 + 1e-9;
+        // The largest search radius: every conflicting pair is closer.
+        let size = 2.0 * h_max * (1.0 + 1e-12) + slack;
+        let (mut w, mut hgt) = (size / KX as f64, size / KY as f64);
+        let cap = (4 * n + 16) as f64;
+        let (nx, ny) = if !(ex.is_finite() && ey.is_finite() && w.is_finite() && hgt.is_finite() && w > 0.0) {
+            (1, 1)
         } else {
-            static_m + (ep.speed + eq.speed) * interval
-        };
-        if d2 > r * r * (1.0 + 1e-9) {
-            return;
-        }
-        let d = libm::sqrt(d2);
-        if d < r {
-            let (i, j) = if ep.orig < eq.orig { (ep.orig, eq.orig) } else { (eq.orig, ep.orig) };
-            f(Conflict { i, j, distance_m: d, radius_m: r });
-        }
-    };
-
-    // Columns and rows a conflicting pair can be apart: KX and KY, fewer
-    // when the cell cap made the cells larger than needed.
-    let reach_cells = |c: f64, k: usize| (1..k).find(|&m| m as f64 * c >= size).unwrap_or(k);
-    let (kx, ky) = (reach_cells(w, KX), reach_cells(hgt, KY));
-
-    // The pre-filter `d² ≤ (h_p + h_q)²` over a run of candidates `lo..hi`,
-    // branch-free into a block of indices; then the exact test for those.
-    let mut block = [0u8; BLOCK];
-    let mut run = |p: usize, lo: usize, hi: usize| {
-        let (xp, yp, hp) = (xs[p], ys[p], hs[p]);
-        let mut lo = lo;
-        while lo < hi {
-            let end = hi.min(lo + BLOCK);
-            let mut k = 0usize;
-            let (xr, yr, hr) = (&xs[lo..end], &ys[lo..end], &hs[lo..end]);
-            let chunks = xr.len() / 4;
-            for c in 0..chunks {
-                let (xc, yc, hc) = (&xr[4 * c..4 * c + 4], &yr[4 * c..4 * c + 4], &hr[4 * c..4 * c + 4]);
-                let mut m = [false; 4];
-                for l in 0..4 {
-                    let dx = xc[l] - xp;
-                    let dy = yc[l] - yp;
-                    let s = hp + hc[l];
-                    m[l] = dx * dx + dy * dy <= s * s;
+            loop {
+                let fx = libm::floor(ex / w) + 1.0;
+                let fy = libm::floor(ey / hgt) + 1.0;
+                if fx * fy <= cap {
+                    break (fx as usize, fy as usize);
                 }
-                if m != [false; 4] {
-                    for (l, &b) in m.iter().enumerate() {
-                        block[k % BLOCK] = (4 * c + l) as u8;
-                        k += usize::from(b);
+                let grow = libm::sqrt(fx * fy / cap) * 1.01;
+                w *= grow;
+                hgt *= grow;
+            }
+        };
+        let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
+        let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
+
+        // Counting sort into cells, row-major: cell start offsets and the
+        // permutation (no per-cell vectors).
+        let cells = nx * ny;
+        let mut start = vec![0usize; cells + 1];
+        let keys: Vec<usize> = terms.iter().map(|t| row(t.position[1]) * nx + col(t.position[0])).collect();
+        for &k in &keys {
+            start[k + 1] += 1;
+        }
+        for c in 0..cells {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut order = vec![0usize; n];
+        for (t, &k) in keys.iter().enumerate() {
+            order[fill[k]] = t;
+            fill[k] += 1;
+        }
+        drop(fill);
+        drop(keys);
+
+        let directional = profile.uses_direction();
+        let xs: Vec<f64> = order.iter().map(|&t| terms[t].position[0]).collect();
+        let ys: Vec<f64> = order.iter().map(|&t| terms[t].position[1]).collect();
+        let hs: Vec<f64> = order.iter().map(|&t| reach[t]).collect();
+        // Aircraft p only needs to look as far as `h_p + max h`.
+        let rs: Vec<f64> = hs.iter().map(|&h| (h + h_max) * (1.0 + 1e-12) + slack).collect();
+        let exact: Vec<Exact> = order
+            .iter()
+            .map(|&t| {
+                let v = if directional { terms[t].velocity } else { None };
+                let [vx, vy] = v.unwrap_or([0.0; 2]);
+                Exact {
+                    airframe: terms[t].airframe_m,
+                    localization: terms[t].localization_m,
+                    speed: terms[t].speed_mps,
+                    interval: terms[t].interval_s,
+                    vx,
+                    vy,
+                    orig: ids[t],
+                    directional: v.is_some(),
+                }
+            })
+            .collect();
+        Some(Grid { xs, ys, hs, rs, exact, start, nx, ny, x0, y0, w, hgt, slack })
+    }
+
+    /// Every conflicting pair whose lower-ordered aircraft lies in cell rows
+    /// `rows`, in grid order.
+    #[inline(always)]
+    fn search_rows(
+        &self,
+        profile: Profile,
+        rows: core::ops::Range<usize>,
+        block: &mut [u8; BLOCK],
+        f: &mut impl FnMut(Conflict),
+    ) {
+        let Grid { xs, ys, hs, rs, exact, start, nx, ny, x0, y0, w, hgt, slack } = self;
+        let (nx, ny, x0, y0, w, hgt, slack) = (*nx, *ny, *x0, *y0, *w, *hgt, *slack);
+        let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
+        let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
+        let directional = profile.uses_direction();
+
+        // The exact test of one pair that passed the pre-filter.
+        let mut test = |p: usize, q: usize| {
+            // The same operations as `distance_m`: bit-identical distance.
+            let dx = xs[q] - xs[p];
+            let dy = ys[q] - ys[p];
+            let d2 = dx * dx + dy * dy;
+            let (ep, eq) = (&exact[p], &exact[q]);
+            // Same operations, in the same order, as `combine`: bit-identical radius.
+            let interval = if eq.interval > ep.interval { eq.interval } else { ep.interval };
+            let static_m = (ep.airframe + eq.airframe) * 0.5 + (ep.localization + eq.localization);
+            let r = if directional && ep.directional && eq.directional {
+                // `closing_speed`: swapping the two aircraft negates both
+                // differences, so every product, and the result, is the same.
+                let dvx = eq.vx - ep.vx;
+                let dvy = eq.vy - ep.vy;
+                let dot = dx * dvx + dy * dvy;
+                if d2 > 0.0 && (0.0..=f64::MAX).contains(&dot) {
+                    // Receding or level: `s = -dot/|Δp|` is finite and ≤ 0,
+                    // so the mobility term is exactly 0 (no root, no division).
+                    static_m + 0.0
+                } else {
+                    let s = if d2 > 0.0 { -dot / libm::sqrt(d2) } else { libm::sqrt(dvx * dvx + dvy * dvy) };
+                    if (-f64::MAX..=f64::MAX).contains(&s) {
+                        static_m + (if s > 0.0 { s } else { 0.0 }) * interval
+                    } else {
+                        static_m + (ep.speed + eq.speed) * interval
                     }
                 }
+            } else {
+                static_m + (ep.speed + eq.speed) * interval
+            };
+            if d2 > r * r * (1.0 + 1e-9) {
+                return;
             }
-            for j in 4 * chunks..xr.len() {
-                let dx = xr[j] - xp;
-                let dy = yr[j] - yp;
-                let s = hp + hr[j];
-                // Offsets from `lo` are below BLOCK = 256: one byte each.
-                block[k % BLOCK] = j as u8;
-                k += usize::from(dx * dx + dy * dy <= s * s);
+            let d = libm::sqrt(d2);
+            if d < r {
+                let (i, j) = if ep.orig < eq.orig { (ep.orig, eq.orig) } else { (eq.orig, ep.orig) };
+                f(Conflict { i, j, distance_m: d, radius_m: r });
             }
-            for &off in &block[..k] {
-                test(p, lo + usize::from(off));
-            }
-            lo = end;
-        }
-    };
+        };
 
-    for iy in 0..ny {
-        let rows_above = (iy + 1)..(iy + ky + 1).min(ny);
-        for ix in 0..nx {
-            let id = iy * nx + ix;
-            // The own cell from p on, and the cells to its right: one run.
-            let own_end = start[iy * nx + (ix + kx).min(nx - 1) + 1];
-            // kx columns either side in each of the ky rows above: one run each.
-            let (c_lo, c_hi) = (ix.saturating_sub(kx), (ix + kx).min(nx - 1));
-            for p in start[id]..start[id + 1] {
-                run(p, p + 1, own_end);
-                for row in rows_above.clone() {
-                    run(p, start[row * nx + c_lo], start[row * nx + c_hi + 1]);
+        // The pre-filter `d² ≤ (h_p + h_q)²` over a run of candidates `lo..hi`,
+        // branch-free into a block of indices; then the exact test for those.
+        let mut run = |p: usize, lo: usize, hi: usize| {
+            let (xp, yp, hp) = (xs[p], ys[p], hs[p]);
+            let mut lo = lo;
+            while lo < hi {
+                let end = hi.min(lo + BLOCK);
+                let mut k = 0usize;
+                let (xr, yr, hr) = (&xs[lo..end], &ys[lo..end], &hs[lo..end]);
+                let (xc, yc, hc) = (xr.chunks_exact(4), yr.chunks_exact(4), hr.chunks_exact(4));
+                let (xt, yt, ht) = (xc.remainder(), yc.remainder(), hc.remainder());
+                // Offsets from `lo` are below BLOCK = 256: one byte each.
+                let mut base = 0u8;
+                for ((xc, yc), hc) in xc.zip(yc).zip(hc) {
+                    let mut m = [false; 4];
+                    for l in 0..4 {
+                        let dx = xc[l] - xp;
+                        let dy = yc[l] - yp;
+                        let s = hp + hc[l];
+                        m[l] = dx * dx + dy * dy <= s * s;
+                    }
+                    // Most chunks hold no candidate: skip the four stores.
+                    if m != [false; 4] {
+                        for (l, &b) in m.iter().enumerate() {
+                            block[k % BLOCK] = base.wrapping_add(l as u8);
+                            k += usize::from(b);
+                        }
+                    }
+                    base = base.wrapping_add(4);
+                }
+                for (l, ((&x, &y), &h)) in xt.iter().zip(yt).zip(ht).enumerate() {
+                    let dx = x - xp;
+                    let dy = y - yp;
+                    let s = hp + h;
+                    block[k % BLOCK] = base.wrapping_add(l as u8);
+                    k += usize::from(dx * dx + dy * dy <= s * s);
+                }
+                for &off in &block[..k] {
+                    test(p, lo + usize::from(off));
+                }
+                lo = end;
+            }
+        };
+
+        for iy in rows {
+            for id in iy * nx..(iy + 1) * nx {
+                for p in start[id]..start[id + 1] {
+                    let (xp, yp, rp) = (xs[p], ys[p], rs[p]);
+                    let (c_lo, c_hi) = (col(xp - rp), col(xp + rp));
+                    // The rest of the own cell and the cells to its right: one run.
+                    run(p, p + 1, start[iy * nx + c_hi + 1]);
+                    // The rows above, each cut to the chord of the disc of
+                    // radius `rp` at its lower edge: one run each.
+                    for r in (iy + 1)..=row(yp + rp) {
+                        let gap = (y0 + r as f64 * hgt) - yp - slack;
+                        let (a, b) = if gap > 0.0 {
+                            if gap >= rp {
+                                break;
+                            }
+                            // (r - g)(r + g): no overflow to ∞ - ∞; an infinite chord is every column.
+                            let e = libm::sqrt((rp - gap) * (rp + gap)) * (1.0 + 1e-12) + slack;
+                            (col(xp - e), col(xp + e))
+                        } else {
+                            (c_lo, c_hi)
+                        };
+                        run(p, start[r * nx + a], start[r * nx + b + 1]);
+                    }
                 }
             }
         }
