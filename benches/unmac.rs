@@ -1,6 +1,7 @@
 //! uNMAC evaluator benchmarks: pair radius per profile, and the grid scan of
 //! 10⁵ aircraft in a 10 km square (the paper's fleet model: airframe
-//! U[0, 7.5] m, 3σ = 5.7 m, speed categories uniform, Δt = 1 s).
+//! U[0, 7.5] m, 3σ = 5.7 m, speed categories uniform, Δt = 1 s). `count` and
+//! `collect` are sequential; `par_count` (feature `sim`) runs on every core.
 
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
 use ridx::unmac::distributions::SpeedCategory;
@@ -78,6 +79,11 @@ fn bench_scan(c: &mut Criterion) {
         });
         g.bench_with_input(BenchmarkId::new("collect", profile.as_str()), &profile, |b, &pr| {
             b.iter(|| scan(pr, black_box(&states), &p).len())
+        });
+        // Feature `sim`: the same scan on every core (rayon).
+        #[cfg(feature = "sim")]
+        g.bench_with_input(BenchmarkId::new("par_count", profile.as_str()), &profile, |b, &pr| {
+            b.iter(|| ridx::unmac::scan::par_count(pr, black_box(&states), &p))
         });
     }
     g.finish();

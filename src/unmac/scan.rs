@@ -22,7 +22,8 @@
 //! (`Δp·Δv ≥ 0`) has a mobility term of exactly 0, found without the root and
 //! the division. When the fleet spreads so far that the grid would exceed
 //! `4N + 16` cells, cells grow; in the extreme a single cell is plain
-//! all-pairs.
+//! all-pairs. `par_scan` and `par_count` (feature `sim`) split the rows
+//! over rayon's threads and give the same pairs in the same order.
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -109,6 +110,58 @@ const BLOCK: usize = 256;
 /// Call `f` once per conflicting pair, in grid order, without collecting.
 pub fn scan_each(profile: Profile, states: &[AircraftState], params: &Parameters, f: impl FnMut(Conflict)) {
     with_profile!(profile, |pr| scan_profile(pr, states, params, f))
+}
+
+/// [`scan`] on every core (feature `sim`, rayon): the same pairs in the same
+/// order. The grid is built once; its rows are split into chunks, each
+/// searched as [`scan_each`] does and collected in row order.
+#[cfg(feature = "sim")]
+pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
+    with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
+        let mut out = Vec::new();
+        g.search_rows(pr, rows, block, &mut |c| out.push(c));
+        out
+    })
+    .into_iter()
+    .flatten()
+    .collect())
+}
+
+/// The number of conflicting pairs, on every core (feature `sim`, rayon):
+/// `scan(..).len()` without collecting.
+#[cfg(feature = "sim")]
+pub fn par_count(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
+    with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
+        let mut n = 0usize;
+        g.search_rows(pr, rows, block, &mut |_| n += 1);
+        n
+    })
+    .into_iter()
+    .sum())
+}
+
+/// Build the grid, then run `each` over chunks of rows in parallel; the
+/// results in row order.
+#[cfg(feature = "sim")]
+#[inline(always)]
+fn par_profile<T: Send>(
+    profile: Profile,
+    states: &[AircraftState],
+    params: &Parameters,
+    each: impl Fn(&Grid, core::ops::Range<usize>, &mut [u8; BLOCK]) -> T + Sync,
+) -> Vec<T> {
+    use rayon::prelude::*;
+    let Some(g) = Grid::build(profile, states, params) else { return Vec::new() };
+    // A few chunks per thread, so that work stealing evens out dense rows.
+    let chunks = (4 * rayon::current_num_threads()).clamp(1, g.ny);
+    (0..chunks)
+        .into_par_iter()
+        .map(|c| {
+            let rows = (c * g.ny / chunks)..((c + 1) * g.ny / chunks);
+            let mut block = [0u8; BLOCK];
+            each(&g, rows, &mut block)
+        })
+        .collect()
 }
 
 /// [`scan_each`] for one profile; forced inline so that each arm of the
@@ -420,6 +473,24 @@ mod tests {
         }
     }
 
+    #[cfg(feature = "sim")]
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(100))]
+
+        #[test]
+        fn parallel_equals_sequential((states, _side) in fleet_strategy(),
+                                      pr in prop::sample::select(Profile::ALL.to_vec())) {
+            let p = Parameters::default();
+            let bits = |v: Vec<Conflict>| -> Vec<(usize, usize, u64, u64)> {
+                v.iter().map(|c| (c.i, c.j, c.distance_m.to_bits(), c.radius_m.to_bits())).collect()
+            };
+            let s = scan(pr, &states, &p);
+            prop_assert_eq!(par_count(pr, &states, &p), s.len());
+            // Same pairs, same order.
+            prop_assert_eq!(bits(par_scan(pr, &states, &p)), bits(s));
+        }
+    }
+
     struct Rng(u64);
     impl Rng {
         fn next(&mut self) -> f64 {
@@ -451,6 +522,11 @@ mod tests {
             let b = brute_force(pr, &states, &p);
             assert!(!b.is_empty(), "{pr:?}: the test needs conflicts");
             assert_eq!(sorted(scan(pr, &states, &p)), sorted(b), "{pr:?}");
+            #[cfg(feature = "sim")]
+            {
+                assert_eq!(par_scan(pr, &states, &p), scan(pr, &states, &p), "{pr:?}");
+                assert_eq!(par_count(pr, &states, &p), scan(pr, &states, &p).len(), "{pr:?}");
+            }
         }
     }
 
