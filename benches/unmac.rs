@@ -6,7 +6,7 @@
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
 use ridx::unmac::distributions::SpeedCategory;
 use ridx::unmac::scan::{scan, scan_each};
-use ridx::unmac::{AircraftState, Parameters, Profile, Source, pair_radius};
+use ridx::unmac::{AircraftState, AircraftTerms, Parameters, Profile, Source, combine, pair_radius};
 
 struct Rng(u64);
 impl Rng {
@@ -55,6 +55,21 @@ fn bench_pair(c: &mut Criterion) {
             b.iter(|| {
                 k = (k + 1) & 1023;
                 let r = pair_radius(profile, black_box(&states[k]), black_box(&states[(k * 7 + 3) & 1023]), &p);
+                black_box(r.radius_m)
+            })
+        });
+    }
+    g.finish();
+    // The per-pair work once each aircraft is resolved (O(N), `AircraftTerms::resolve`):
+    // what the scan and a receiver evaluating many pairs do.
+    let mut g = c.benchmark_group("pair_combine");
+    for profile in Profile::ALL {
+        let terms: Vec<AircraftTerms> = states.iter().map(|s| AircraftTerms::resolve(profile, s, &p)).collect();
+        g.bench_function(profile.as_str(), |b| {
+            let mut k = 0usize;
+            b.iter(|| {
+                k = (k + 1) & 1023;
+                let r = combine(profile, black_box(&terms[k]), black_box(&terms[(k * 7 + 3) & 1023]));
                 black_box(r.radius_m)
             })
         });
