@@ -94,6 +94,25 @@ fn receive(c: &mut Criterion) {
             black_box(tracked)
         })
     });
+    group.bench_function("track_only", |b| {
+        // The frames parsed once, up front: only decode + track is timed.
+        let parsed: Vec<_> = capture
+            .iter()
+            .filter_map(|(link_type, time, data)| Some((*time, sniffer::parse_remote_id(*link_type, data).ok()??)))
+            .collect();
+        let mut tracker = Tracker::new();
+        for (time, frame) in &parsed {
+            tracker.receive_frame(*time, frame);
+        }
+        b.iter(|| {
+            let mut tracked = 0u32;
+            for (time, frame) in &parsed {
+                let outcome = tracker.receive_frame(*time, black_box(frame));
+                tracked += u32::from(matches!(outcome, ridx::tracker::FrameOutcome::Tracked { .. }));
+            }
+            black_box(tracked)
+        })
+    });
     group.bench_function("parse_only", |b| {
         b.iter(|| {
             let mut found = 0u32;

@@ -86,7 +86,9 @@
 //!
 //! Receiving a frame does not allocate once its transmitter is known (a new
 //! transmitter or aircraft allocates once); the interval estimate is computed
-//! when asked, on fixed-size arrays.
+//! when asked, on fixed-size arrays. A small direct-mapped cache finds a
+//! recently heard transmitter without a map lookup (the aircraft are kept in
+//! a vector, by number).
 
 use alloc::boxed::Box;
 use alloc::collections::BTreeMap;
@@ -497,57 +499,67 @@ impl Aircraft {
 
     /// Files one message that is not a duplicate. Returns the Basic ID key
     /// when it is new to this aircraft.
-    fn file(&mut self, received: Received) -> Option<UasKey> {
+    ///
+    /// It takes the aircraft's parts, not the aircraft, so that the caller
+    /// can hold its transmitter at the same time.
+    fn file(
+        latest: &mut [Option<Received>; SLOTS],
+        basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
+        auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
+        received: Received,
+    ) -> Option<UasKey> {
         let slot = slot_of(&received.message);
         let mut new_key = None;
         match &received.message {
-            Message::BasicId(basic_id) => new_key = self.file_basic_id(basic_id, received),
-            Message::Authentication(auth) => self.file_auth_page(auth, received.time),
+            Message::BasicId(basic_id) => new_key = Self::file_basic_id(basic_ids, basic_id, received),
+            Message::Authentication(auth) => Self::file_auth_page(auth_pages, auth, received.time),
             _ => {}
         }
-        if let Some(latest) = self.latest.get_mut(slot) {
+        if let Some(latest) = latest.get_mut(slot) {
             *latest = Some(received);
         }
         new_key
     }
 
-    fn file_basic_id(&mut self, basic_id: &BasicId, received: Received) -> Option<UasKey> {
+    fn file_basic_id(
+        basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
+        basic_id: &BasicId,
+        received: Received,
+    ) -> Option<UasKey> {
         let id_type = basic_id.id_type.code();
         let same_type = |r: &Option<Received>| matches!(r, Some(Received { message: Message::BasicId(b), .. }) if b.id_type.code() == id_type);
-        let index = self
-            .basic_ids
-            .iter()
-            .position(same_type)
-            .or_else(|| self.basic_ids.iter().position(Option::is_none))
-            .unwrap_or_else(|| {
-                // Both slots hold other ID types: replace the older.
-                let times = self.basic_ids.each_ref().map(|r| r.map_or(f64::MIN, |r| r.time));
-                usize::from(times[1] < times[0])
-            });
-        let previous = self.basic_ids.get_mut(index)?.replace(received);
+        let index =
+            basic_ids.iter().position(same_type).or_else(|| basic_ids.iter().position(Option::is_none)).unwrap_or_else(
+                || {
+                    // Both slots hold other ID types: replace the older.
+                    let times = basic_ids.each_ref().map(|r| r.map_or(f64::MIN, |r| r.time));
+                    usize::from(times[1] < times[0])
+                },
+            );
+        let previous = basic_ids.get_mut(index)?.replace(received);
         let key = UasKey::of(basic_id)?;
         let known =
             matches!(previous, Some(Received { message: Message::BasicId(b), .. }) if UasKey::of(&b) == Some(key));
         (!known).then_some(key)
     }
 
-    fn file_auth_page(&mut self, auth: &Authentication, time: f64) {
+    fn file_auth_page(auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES], auth: &Authentication, time: f64) {
         let page = usize::from(auth.page.number());
         if page == 0 {
-            let changed = match self.auth_pages.first() {
+            let changed = match auth_pages.first() {
                 Some(Some((_, old))) => old.auth_type != auth.auth_type || old.page != auth.page,
                 _ => true,
             };
             if changed {
                 // A new signature: pages received before it belong to the old one.
-                for entry in self.auth_pages.iter_mut().skip(1) {
+                for entry in auth_pages.iter_mut().skip(1) {
                     if entry.is_some_and(|(t, _)| t < time) {
                         *entry = None;
                     }
                 }
             }
         }
-        if let Some(entry) = self.auth_pages.get_mut(page) {
+        if let Some(entry) = auth_pages.get_mut(page) {
             *entry = Some((time, *auth));
         }
     }
@@ -687,17 +699,59 @@ pub struct TrackerStats {
     pub expired: u64,
 }
 
+/// Lines of the transmitter cache (a power of two).
+const CACHE_LINES: usize = 64;
+
+/// One line of the transmitter cache: a transmitter key and where that
+/// transmitter is (index of its aircraft in [`Tracker::aircraft`], index in
+/// the aircraft's transmitters).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct CacheLine {
+    key: u64,
+    aircraft: u32,
+    transmitter: u32,
+}
+
+impl CacheLine {
+    /// No transmitter key is all ones (the top byte of a key is 0).
+    const EMPTY: CacheLine = CacheLine { key: u64::MAX, aircraft: 0, transmitter: 0 };
+}
+
+/// The cache line of a transmitter key: the top bits of a Fibonacci hash.
+fn cache_line(key: u64) -> usize {
+    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - CACHE_LINES.trailing_zeros())) as usize
+}
+
 /// Aircraft, from received frames.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Tracker {
     config: TrackerConfig,
-    aircraft: BTreeMap<AircraftId, Aircraft>,
+    /// Every aircraft, by number: numbers only grow, so a new one is pushed
+    /// at the end and the order holds.
+    aircraft: Vec<Aircraft>,
     transmitters: BTreeMap<u64, AircraftId>,
     uas_ids: BTreeMap<UasKey, AircraftId>,
     next_id: u64,
-    /// The last transmitter looked up: key, aircraft, index in its transmitters.
-    cache: Option<(u64, AircraftId, usize)>,
+    /// Where recently heard transmitters are, direct-mapped by key, so a
+    /// frame from a known transmitter needs no map lookup. Indices into
+    /// `aircraft` stay valid while no aircraft is removed (a merge or
+    /// [`Tracker::expire`] clears the cache).
+    cache: [CacheLine; CACHE_LINES],
     stats: TrackerStats,
+}
+
+impl Default for Tracker {
+    fn default() -> Self {
+        Tracker {
+            config: TrackerConfig::default(),
+            aircraft: Vec::new(),
+            transmitters: BTreeMap::new(),
+            uas_ids: BTreeMap::new(),
+            next_id: 0,
+            cache: [CacheLine::EMPTY; CACHE_LINES],
+            stats: TrackerStats::default(),
+        }
+    }
 }
 
 impl Tracker {
@@ -728,22 +782,27 @@ impl Tracker {
 
     /// Every aircraft, by number.
     pub fn aircraft(&self) -> impl Iterator<Item = &Aircraft> {
-        self.aircraft.values()
+        self.aircraft.iter()
+    }
+
+    /// Where aircraft `id` is in `self.aircraft`.
+    fn index_of(&self, id: AircraftId) -> Option<usize> {
+        self.aircraft.binary_search_by_key(&id, |a| a.id).ok()
     }
 
     /// One aircraft.
     pub fn get(&self, id: AircraftId) -> Option<&Aircraft> {
-        self.aircraft.get(&id)
+        self.aircraft.get(self.index_of(id)?)
     }
 
     /// The aircraft a transmitter belongs to.
     pub fn by_transmitter(&self, transport: Transport, address: [u8; 6]) -> Option<&Aircraft> {
-        self.aircraft.get(self.transmitters.get(&transmitter_key(transport, address))?)
+        self.get(*self.transmitters.get(&transmitter_key(transport, address))?)
     }
 
     /// The aircraft that announced this UAS ID (ID type code and 20 bytes).
     pub fn by_uas_id(&self, basic_id: &BasicId) -> Option<&Aircraft> {
-        self.aircraft.get(self.uas_ids.get(&UasKey::of(basic_id)?)?)
+        self.get(*self.uas_ids.get(&UasKey::of(basic_id)?)?)
     }
 
     /// Files a received frame: decodes its message or pack and files each
@@ -754,7 +813,8 @@ impl Tracker {
             self.stats.bad_crc += 1;
             return FrameOutcome::Ignored(Ignored::BadCrc);
         }
-        let (single, pack): (Option<&[u8; MESSAGE_SIZE]>, &[u8]) = match frame.payload {
+        // The 25-byte messages: the payload itself, or the pack's messages.
+        let all: &[u8] = match frame.payload {
             [first, _, count, rest @ ..] if first >> 4 == 0xF => {
                 let count = usize::from(*count);
                 if frame.payload.get(1) != Some(&(MESSAGE_SIZE as u8))
@@ -764,121 +824,140 @@ impl Tracker {
                     self.stats.bad_payload += 1;
                     return FrameOutcome::Ignored(Ignored::BadPayload);
                 }
-                (None, rest.get(..count * MESSAGE_SIZE).unwrap_or(&[]))
+                rest.get(..count * MESSAGE_SIZE).unwrap_or(&[])
             }
-            payload => match payload.try_into() {
-                Ok(message) => (Some(message), &[]),
-                Err(_) => {
-                    self.stats.bad_payload += 1;
-                    return FrameOutcome::Ignored(Ignored::BadPayload);
-                }
-            },
+            payload if payload.len() == MESSAGE_SIZE => payload,
+            _ => {
+                self.stats.bad_payload += 1;
+                return FrameOutcome::Ignored(Ignored::BadPayload);
+            }
         };
-        let (id, tx) = self.transmitter(frame.transport, frame.address, time);
+        let (index, tx) = self.transmitter(frame.transport, frame.address, time);
         let window = self.config.duplicate_window_s;
         let (mut messages, mut duplicates, mut undecodable) = (0u8, 0u8, 0u8);
-        let mut new_keys: [Option<UasKey>; MAX_PACK_MESSAGES] = [None; MAX_PACK_MESSAGES];
-        let Some(aircraft) = self.aircraft.get_mut(&id) else {
+        // Bit i: message i announced a UAS ID new to this aircraft (a rare
+        // event; the key is taken again from the bytes below).
+        let mut new_keys = 0u16;
+        let Some(aircraft) = self.aircraft.get_mut(index) else {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
+        let id = aircraft.id;
         aircraft.last_seen = aircraft.last_seen.max(time);
-        let mut each = |bytes: &[u8; MESSAGE_SIZE]| {
+        let Aircraft { transmitters, latest, basic_ids, auth_pages, .. } = aircraft;
+        let Some(transmitter) = transmitters.get_mut(tx) else {
+            return FrameOutcome::Ignored(Ignored::BadPayload);
+        };
+        let mut decoded = false;
+        for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
+            let Ok(bytes) = <&[u8; MESSAGE_SIZE]>::try_from(chunk) else {
+                continue;
+            };
             let Ok(message) = Message::decode(bytes) else {
                 undecodable += 1;
-                return;
+                continue;
             };
-            let Some(transmitter) = aircraft.transmitters.get_mut(tx) else {
-                return;
-            };
-            transmitter.last_seen = transmitter.last_seen.max(time);
+            decoded = true;
             let Some(stream) = transmitter.streams.get_mut(slot_of(&message)) else {
-                return;
+                continue;
             };
             if !stream.push(time, frame.counter, bytes, window) {
                 duplicates += 1;
-                return;
+                continue;
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if let Some(key) = aircraft.file(received)
-                && let Some(free) = new_keys.iter_mut().find(|k| k.is_none())
-            {
-                *free = Some(key);
+            if Aircraft::file(latest, basic_ids, auth_pages, received).is_some() {
+                new_keys |= 1 << position;
             }
             messages += 1;
-        };
-        match single {
-            Some(bytes) => each(bytes),
-            None => {
-                for chunk in pack.chunks_exact(MESSAGE_SIZE) {
-                    if let Ok(bytes) = chunk.try_into() {
-                        each(bytes);
-                    }
-                }
-            }
+        }
+        if decoded {
+            transmitter.last_seen = transmitter.last_seen.max(time);
         }
         self.stats.messages += u64::from(messages);
         self.stats.duplicates += u64::from(duplicates);
         self.stats.undecodable += u64::from(undecodable);
         let mut id = id;
-        for key in new_keys.into_iter().flatten() {
-            id = self.claim(key, id);
+        if new_keys != 0 {
+            for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
+                if new_keys & (1 << position) == 0 {
+                    continue;
+                }
+                let key = match chunk.try_into().map(Message::decode) {
+                    Ok(Ok(Message::BasicId(basic_id))) => UasKey::of(&basic_id),
+                    _ => None,
+                };
+                if let Some(key) = key {
+                    id = self.claim(key, id);
+                }
+            }
         }
         FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
     }
 
-    /// The aircraft and transmitter index for `(transport, address)`,
+    /// The aircraft index and transmitter index for `(transport, address)`,
     /// creating them when new.
-    fn transmitter(&mut self, transport: Transport, address: [u8; 6], time: f64) -> (AircraftId, usize) {
+    fn transmitter(&mut self, transport: Transport, address: [u8; 6], time: f64) -> (usize, usize) {
         let key = transmitter_key(transport, address);
-        if let Some((cached, id, index)) = self.cache
-            && cached == key
+        let line = cache_line(key);
+        if let Some(cached) = self.cache.get(line)
+            && cached.key == key
         {
-            return (id, index);
+            return (cached.aircraft as usize, cached.transmitter as usize);
         }
         let found = self.transmitters.get(&key).and_then(|id| {
-            let aircraft = self.aircraft.get(id)?;
-            let index = aircraft.transmitters.iter().position(|t| t.transport == transport && t.address == address)?;
-            Some((*id, index))
+            let index = self.index_of(*id)?;
+            let aircraft = self.aircraft.get(index)?;
+            let tx = aircraft.transmitters.iter().position(|t| t.transport == transport && t.address == address)?;
+            Some((index, tx))
         });
-        let (id, index) = found.unwrap_or_else(|| self.new_transmitter(transport, address, time, key));
-        self.cache = Some((key, id, index));
-        (id, index)
+        let (index, tx) = found.unwrap_or_else(|| self.new_transmitter(transport, address, time, key));
+        // An index that does not fit a u32 is not cached (it cannot happen
+        // before memory runs out).
+        if let (Some(slot), Ok(aircraft), Ok(transmitter)) =
+            (self.cache.get_mut(line), u32::try_from(index), u32::try_from(tx))
+        {
+            *slot = CacheLine { key, aircraft, transmitter };
+        }
+        (index, tx)
     }
 
-    fn new_transmitter(&mut self, transport: Transport, address: [u8; 6], time: f64, key: u64) -> (AircraftId, usize) {
+    fn new_transmitter(&mut self, transport: Transport, address: [u8; 6], time: f64, key: u64) -> (usize, usize) {
         let transmitter = Transmitter::new(transport, address, time);
-        let sibling_id = (address != [0; 6])
+        let sibling_index = (address != [0; 6])
             .then(|| self.transmitters.get(&transmitter_key(sibling(transport), address)).copied())
-            .flatten();
-        if let Some(id) = sibling_id
-            && let Some(aircraft) = self.aircraft.get_mut(&id)
+            .flatten()
+            .and_then(|id| self.index_of(id));
+        if let Some(index) = sibling_index
+            && let Some(aircraft) = self.aircraft.get_mut(index)
         {
             aircraft.transmitters.push(transmitter);
-            self.transmitters.insert(key, id);
-            return (id, aircraft.transmitters.len() - 1);
+            self.transmitters.insert(key, aircraft.id);
+            return (index, aircraft.transmitters.len() - 1);
         }
         let id = AircraftId(self.next_id);
         self.next_id += 1;
-        self.aircraft.insert(id, Aircraft::new(id, transmitter));
+        self.aircraft.push(Aircraft::new(id, transmitter));
         self.transmitters.insert(key, id);
-        (id, 0)
+        (self.aircraft.len() - 1, 0)
     }
 
     /// Records that aircraft `id` announced `key`; merges it with the
     /// aircraft that announced it before. Returns the surviving aircraft.
     fn claim(&mut self, key: UasKey, id: AircraftId) -> AircraftId {
         let owner = match self.uas_ids.get(&key) {
-            Some(owner) if *owner != id && self.aircraft.contains_key(owner) => *owner,
+            Some(owner) if *owner != id && self.index_of(*owner).is_some() => *owner,
             _ => {
                 self.uas_ids.insert(key, id);
                 return id;
             }
         };
         let (survivor, absorbed) = if owner < id { (owner, id) } else { (id, owner) };
-        let Some(gone) = self.aircraft.remove(&absorbed) else {
+        let Some(gone) = self.index_of(absorbed).map(|index| self.aircraft.remove(index)) else {
             return id;
         };
+        // The removal moved the aircraft behind it.
+        self.cache = [CacheLine::EMPTY; CACHE_LINES];
         for transmitter in &gone.transmitters {
             self.transmitters.insert(transmitter_key(transmitter.transport, transmitter.address), survivor);
         }
@@ -887,11 +966,12 @@ impl Tracker {
                 *owner = survivor;
             }
         }
-        if let Some(aircraft) = self.aircraft.get_mut(&survivor) {
+        if let Some(index) = self.index_of(survivor)
+            && let Some(aircraft) = self.aircraft.get_mut(index)
+        {
             aircraft.absorb(gone);
         }
         self.uas_ids.insert(key, survivor);
-        self.cache = None;
         self.stats.merges += 1;
         survivor
     }
@@ -900,13 +980,13 @@ impl Tracker {
     /// before `now`; returns how many.
     pub fn expire(&mut self, now: f64, max_age: f64) -> usize {
         let before = self.aircraft.len();
-        self.aircraft.retain(|_, aircraft| now - aircraft.last_seen <= max_age);
+        self.aircraft.retain(|aircraft| now - aircraft.last_seen <= max_age);
         let removed = before - self.aircraft.len();
         if removed > 0 {
-            let alive = &self.aircraft;
-            self.transmitters.retain(|_, id| alive.contains_key(id));
-            self.uas_ids.retain(|_, id| alive.contains_key(id));
-            self.cache = None;
+            let alive = |id: &AircraftId| self.aircraft.binary_search_by_key(id, |a| a.id).is_ok();
+            self.transmitters.retain(|_, id| alive(id));
+            self.uas_ids.retain(|_, id| alive(id));
+            self.cache = [CacheLine::EMPTY; CACHE_LINES];
             self.stats.expired += removed as u64;
         }
         removed
@@ -1077,6 +1157,43 @@ mod tests {
         let outcome = tracker.receive_frame(2.5, &frame(Transport::WifiNan, WIFI_A, 4, &more));
         assert!(matches!(outcome, FrameOutcome::Tracked { aircraft: AircraftId(0), .. }));
         assert_eq!(tracker.len(), 1);
+    }
+
+    #[test]
+    fn many_interleaved_transmitters() {
+        // More transmitters than cache lines, heard in turn, with a merge and
+        // an expiry in between: every frame still lands on its own aircraft.
+        let mut tracker = Tracker::new();
+        let address = |i: u8| [0xC0, 0, 0, 0, 1, i];
+        let bytes = location(1, 1).encode();
+        for round in 0..3u8 {
+            for i in 0..150u8 {
+                let time = f64::from(round) + f64::from(i) * 1e-3;
+                tracker.receive_frame(time, &frame(Transport::BleLegacy, address(i), round, &bytes));
+            }
+        }
+        assert_eq!(tracker.len(), 150);
+        assert!(tracker.aircraft().all(|a| a.count(MessageType::Location) == 3));
+        // Transmitters 10 and 120 announce the same UAS ID: 10 absorbs 120.
+        let id = basic_id(b"MERGED").encode();
+        tracker.receive_frame(3.0, &frame(Transport::BleLegacy, address(120), 3, &id));
+        tracker.receive_frame(3.1, &frame(Transport::BleLegacy, address(10), 3, &id));
+        assert_eq!(tracker.len(), 149);
+        for i in [10, 120, 121, 149] {
+            tracker.receive_frame(4.0, &frame(Transport::BleLegacy, address(i), 4, &bytes));
+        }
+        let merged = tracker.by_transmitter(Transport::BleLegacy, address(120)).unwrap();
+        assert_eq!(merged.id(), AircraftId(10));
+        assert_eq!(merged.count(MessageType::Location), 8);
+        assert_eq!(tracker.by_transmitter(Transport::BleLegacy, address(121)).unwrap().count(MessageType::Location), 4);
+        // Everything but 10, 121 and 149 expires; they keep receiving.
+        assert_eq!(tracker.expire(4.5, 1.0), 146);
+        for i in [149, 121, 10] {
+            tracker.receive_frame(5.0, &frame(Transport::BleLegacy, address(i), 5, &bytes));
+        }
+        let counts: Vec<_> = tracker.aircraft().map(|a| (a.id().0, a.count(MessageType::Location))).collect();
+        assert_eq!(counts, [(10, 9), (121, 5), (149, 5)]);
+        assert_eq!(tracker.get(AircraftId(121)).unwrap().transmitters()[0].address(), address(121));
     }
 
     #[test]
