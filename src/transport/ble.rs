@@ -307,6 +307,39 @@ pub fn parse_extended_payload(payload: &[u8]) -> Result<(ExtendedHeader<'_>, &[u
     Ok((header, adv_data))
 }
 
+/// What [`parse_extended_payload`] gives when only AdvA and AdvData are
+/// wanted (the Remote ID path), without filling in the other fields: the
+/// same checks, and when a field does not fit, the same error (the full
+/// parser is asked for it).
+fn extended_adv_address_and_data(payload: &[u8]) -> Result<(Option<[u8; 6]>, &[u8]), TransportError> {
+    let Some((&length_and_mode, rest)) = payload.split_first() else {
+        return parse_extended_payload(payload).map(|(header, adv_data)| (header.adv_address, adv_data));
+    };
+    let extended_length = usize::from(length_and_mode & 0x3F);
+    let (Some(extended), Some(adv_data)) = (rest.get(..extended_length), rest.get(extended_length..)) else {
+        return parse_extended_payload(payload).map(|(header, adv_data)| (header.adv_address, adv_data));
+    };
+    let Some((&flags, fields)) = extended.split_first() else {
+        return Ok((None, adv_data));
+    };
+    let size = |flag: u8, size: usize| if flags & flag != 0 { size } else { 0 };
+    let needed = size(extended_flag::ADV_A, ADDRESS_SIZE)
+        + size(extended_flag::TARGET_A, TARGET_ADDRESS_SIZE)
+        + size(extended_flag::CTE_INFO, CTE_INFO_SIZE)
+        + size(extended_flag::ADI, ADI_SIZE)
+        + size(extended_flag::AUX_PTR, AUX_PTR_SIZE)
+        + size(extended_flag::SYNC_INFO, SYNC_INFO_SIZE)
+        + size(extended_flag::TX_POWER, TX_POWER_SIZE);
+    if needed > fields.len() {
+        return parse_extended_payload(payload).map(|(header, adv_data)| (header.adv_address, adv_data));
+    }
+    let adv_address = match fields {
+        [a, b, c, d, e, f, ..] if flags & extended_flag::ADV_A != 0 => Some(reverse_address([*a, *b, *c, *d, *e, *f])),
+        _ => None,
+    };
+    Ok((adv_address, adv_data))
+}
+
 /// Walks AD structures by their lengths and returns the bytes after the
 /// Open Drone ID application code (counter + payload), if any structure is
 /// the 0xFFFA / 0x0D service data.
@@ -401,7 +434,7 @@ fn parse_extended_remote_id(
     phy: BlePhy,
     crc_ok: Option<bool>,
 ) -> Result<Option<RemoteIdFrame<'_>>, TransportError> {
-    let (header, adv_data) = parse_extended_payload(payload)?;
+    let (adv_address, adv_data) = extended_adv_address_and_data(payload)?;
     let Some(service_data) = find_open_drone_id_service_data(adv_data)? else {
         return Ok(None);
     };
@@ -411,7 +444,7 @@ fn parse_extended_remote_id(
     let pack = trim_message_pack(data.rest())?;
     Ok(Some(RemoteIdFrame {
         transport: Transport::BleExtended,
-        address: header.adv_address.unwrap_or([0; 6]),
+        address: adv_address.unwrap_or([0; 6]),
         counter,
         payload: pack,
         phy: Some(phy),
@@ -873,6 +906,25 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn lean_extended_header_agrees(
+            head in any::<u8>(),
+            flags in any::<u8>(),
+            rest in proptest::collection::vec(any::<u8>(), 0..80),
+        ) {
+            // The Remote ID path's reading of the extended header gives what
+            // the full parser gives, errors included.
+            for cut in [0, 1, 2, rest.len() + 2] {
+                let mut payload = vec![head, flags];
+                payload.extend_from_slice(&rest);
+                payload.truncate(cut);
+                prop_assert_eq!(
+                    extended_adv_address_and_data(&payload),
+                    parse_extended_payload(&payload).map(|(header, adv_data)| (header.adv_address, adv_data))
+                );
+            }
+        }
+
         #[test]
         fn crc_implementations_agree(init in 0u32..0x100_0000, data in proptest::collection::vec(any::<u8>(), 0..300)) {
             prop_assert_eq!(crc24(init, &data), crc24_reflected(init, &data));

@@ -110,19 +110,12 @@ pub fn parse(frame: &[u8]) -> Result<(RadiotapInfo, &[u8]), TransportError> {
     let data_start = header_len - words.remaining();
 
     let mut info = RadiotapInfo { len: header_len, ..RadiotapInfo::default() };
+    // The first fields, in data order, written out one by one (a loop over
+    // a table of them cost a third of the parse).
     let mut offset = data_start;
-    // (bit, alignment, size) of the first fields, in data order.
-    let table: [(u32, usize, usize); 6] = [
-        (present::TSFT, 8, 8),
-        (present::FLAGS, 1, 1),
-        (present::RATE, 1, 1),
-        (present::CHANNEL, 2, 4),
-        (present::FHSS, 1, 2),
-        (present::ANTENNA_SIGNAL_DBM, 1, 1),
-    ];
-    for (bit, align, size) in table {
+    let mut field = |bit: u32, align: usize, size: usize| -> Result<Option<&[u8]>, TransportError> {
         if first_present & bit == 0 {
-            continue;
+            return Ok(None);
         }
         // radiotap.org "Alignment in radiotap": each field is aligned to its
         // natural size, counted from the start of the radiotap header.
@@ -132,17 +125,22 @@ pub fn parse(frame: &[u8]) -> Result<(RadiotapInfo, &[u8]), TransportError> {
             needed: offset + size,
             have: header_len,
         })?;
-        let mut value = Reader::new(field);
-        match bit {
-            present::TSFT => info.tsft = Some(value.u64_le("TSFT")?),
-            present::FLAGS => info.flags = Some(value.u8("Flags")?),
-            present::CHANNEL => info.channel_mhz = Some(value.u16_le("Channel")?),
-            present::ANTENNA_SIGNAL_DBM => {
-                info.antenna_signal_dbm = Some(i8::from_le_bytes([value.u8("antenna signal")?]));
-            }
-            _ => {}
-        }
         offset += size;
+        Ok(Some(field))
+    };
+    if let Some(value) = field(present::TSFT, 8, 8)? {
+        info.tsft = Some(Reader::new(value).u64_le("TSFT")?);
+    }
+    if let Some(value) = field(present::FLAGS, 1, 1)? {
+        info.flags = Some(Reader::new(value).u8("Flags")?);
+    }
+    field(present::RATE, 1, 1)?;
+    if let Some(value) = field(present::CHANNEL, 2, 4)? {
+        info.channel_mhz = Some(Reader::new(value).u16_le("Channel")?);
+    }
+    field(present::FHSS, 1, 2)?;
+    if let Some(value) = field(present::ANTENNA_SIGNAL_DBM, 1, 1)? {
+        info.antenna_signal_dbm = Some(i8::from_le_bytes([Reader::new(value).u8("antenna signal")?]));
     }
 
     let radio_flags = info.flags.unwrap_or(0);
