@@ -699,8 +699,8 @@ pub struct TrackerStats {
     pub expired: u64,
 }
 
-/// Lines of the transmitter cache (a power of two).
-const CACHE_LINES: usize = 64;
+/// Sets of the transmitter cache (a power of two), of two lines each.
+const CACHE_SETS: usize = 128;
 
 /// One line of the transmitter cache: a transmitter key and where that
 /// transmitter is (index of its aircraft in [`Tracker::aircraft`], index in
@@ -717,9 +717,9 @@ impl CacheLine {
     const EMPTY: CacheLine = CacheLine { key: u64::MAX, aircraft: 0, transmitter: 0 };
 }
 
-/// The cache line of a transmitter key: the top bits of a Fibonacci hash.
-fn cache_line(key: u64) -> usize {
-    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - CACHE_LINES.trailing_zeros())) as usize
+/// The cache set of a transmitter key: the top bits of a Fibonacci hash.
+fn cache_set(key: u64) -> usize {
+    (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - CACHE_SETS.trailing_zeros())) as usize
 }
 
 /// Aircraft, from received frames.
@@ -732,11 +732,11 @@ pub struct Tracker {
     transmitters: BTreeMap<u64, AircraftId>,
     uas_ids: BTreeMap<UasKey, AircraftId>,
     next_id: u64,
-    /// Where recently heard transmitters are, direct-mapped by key, so a
-    /// frame from a known transmitter needs no map lookup. Indices into
-    /// `aircraft` stay valid while no aircraft is removed (a merge or
-    /// [`Tracker::expire`] clears the cache).
-    cache: [CacheLine; CACHE_LINES],
+    /// Where recently heard transmitters are (two-way set-associative by
+    /// key, the last one filled first), so a frame from a known transmitter needs
+    /// no map lookup. Indices into `aircraft` stay valid while no aircraft is
+    /// removed (a merge or [`Tracker::expire`] clears the cache).
+    cache: [[CacheLine; 2]; CACHE_SETS],
     stats: TrackerStats,
 }
 
@@ -748,7 +748,7 @@ impl Default for Tracker {
             transmitters: BTreeMap::new(),
             uas_ids: BTreeMap::new(),
             next_id: 0,
-            cache: [CacheLine::EMPTY; CACHE_LINES],
+            cache: [[CacheLine::EMPTY; 2]; CACHE_SETS],
             stats: TrackerStats::default(),
         }
     }
@@ -899,9 +899,9 @@ impl Tracker {
     /// creating them when new.
     fn transmitter(&mut self, transport: Transport, address: [u8; 6], time: f64) -> (usize, usize) {
         let key = transmitter_key(transport, address);
-        let line = cache_line(key);
-        if let Some(cached) = self.cache.get(line)
-            && cached.key == key
+        let set = cache_set(key);
+        if let Some(lines) = self.cache.get(set)
+            && let Some(cached) = lines.iter().find(|line| line.key == key)
         {
             return (cached.aircraft as usize, cached.transmitter as usize);
         }
@@ -914,10 +914,11 @@ impl Tracker {
         let (index, tx) = found.unwrap_or_else(|| self.new_transmitter(transport, address, time, key));
         // An index that does not fit a u32 is not cached (it cannot happen
         // before memory runs out).
-        if let (Some(slot), Ok(aircraft), Ok(transmitter)) =
-            (self.cache.get_mut(line), u32::try_from(index), u32::try_from(tx))
+        if let (Some([first, second]), Ok(aircraft), Ok(transmitter)) =
+            (self.cache.get_mut(set), u32::try_from(index), u32::try_from(tx))
         {
-            *slot = CacheLine { key, aircraft, transmitter };
+            *second = *first;
+            *first = CacheLine { key, aircraft, transmitter };
         }
         (index, tx)
     }
@@ -957,7 +958,7 @@ impl Tracker {
             return id;
         };
         // The removal moved the aircraft behind it.
-        self.cache = [CacheLine::EMPTY; CACHE_LINES];
+        self.cache = [[CacheLine::EMPTY; 2]; CACHE_SETS];
         for transmitter in &gone.transmitters {
             self.transmitters.insert(transmitter_key(transmitter.transport, transmitter.address), survivor);
         }
@@ -986,7 +987,7 @@ impl Tracker {
             let alive = |id: &AircraftId| self.aircraft.binary_search_by_key(id, |a| a.id).is_ok();
             self.transmitters.retain(|_, id| alive(id));
             self.uas_ids.retain(|_, id| alive(id));
-            self.cache = [CacheLine::EMPTY; CACHE_LINES];
+            self.cache = [[CacheLine::EMPTY; 2]; CACHE_SETS];
             self.stats.expired += removed as u64;
         }
         removed
