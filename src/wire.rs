@@ -115,25 +115,18 @@ pub(crate) fn put_u32(b: &mut Bytes, f: FieldSpec, value: u32) {
     b[f.byte + 3] = le[3];
 }
 
-/// Copies a byte field into an array of its exact length.
+/// Copies a byte field into an array of its exact length (one block copy).
 #[inline(always)]
 pub(crate) const fn get_array<const N: usize>(b: &Bytes, f: FieldSpec) -> [u8; N] {
-    let mut out = [0u8; N];
-    let mut i = 0;
-    while i < N {
-        out[i] = b[f.byte + i];
-        i += 1;
+    match b.split_at(f.byte).1.first_chunk::<N>() {
+        Some(field) => *field,
+        None => [0; N], // unreachable: every field table row lies inside the 25 bytes
     }
-    out
 }
 
 #[inline(always)]
 pub(crate) fn put_array<const N: usize>(b: &mut Bytes, f: FieldSpec, value: &[u8; N]) {
-    let mut i = 0;
-    while i < N {
-        b[f.byte + i] = value[i];
-        i += 1;
-    }
+    b[f.byte..f.byte + N].copy_from_slice(value);
 }
 
 /// Refuses a message whose type nibble is not `expected` (the only check
