@@ -380,6 +380,24 @@ mod tests {
         assert!(MessagePack::decode(&pack.as_bytes()[..40], PackMode::Strict).is_err());
     }
 
+    #[test]
+    fn strict_reports_a_bad_extension_in_its_slot() {
+        // A Self-ID marked as the extension (desc 201, "uN", version 1) with
+        // the reserved candidate 0: strict accepts the pack (a Self-ID is a
+        // standard type) and reports the slot, as it does an Authentication
+        // page 0 that breaks its limits.
+        let mut bad = [0u8; 25];
+        bad[..5].copy_from_slice(&[0x32, 201, b'u', b'N', 0x01]);
+        let mut bytes = std::vec![0xF2, 25, 2];
+        bytes.extend_from_slice(&basic_id().encode());
+        bytes.extend_from_slice(&bad);
+        let pack = MessagePack::decode(&bytes, PackMode::Strict).unwrap();
+        assert_eq!(pack.messages().count(), 1);
+        let errors: std::vec::Vec<_> = pack.errors().collect();
+        assert!(matches!(errors[..], [(1, DecodeError::BadExtension { field: "candidate", .. })]), "{errors:?}");
+        assert_eq!(pack.encode().as_bytes(), &bytes[..]);
+    }
+
     proptest! {
         #[test]
         fn never_panics(bytes in proptest::collection::vec(any::<u8>(), 0..260), strict: bool) {

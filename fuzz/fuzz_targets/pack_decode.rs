@@ -1,10 +1,12 @@
 //! Any bytes through `MessagePack::decode` in both modes: no panic; a pack
 //! the strict (reference) rules accept is accepted by the lenient decoder
-//! with the same messages; every accepted pack re-encodes to the first
+//! with the same messages, and holds no failed slot but an Authentication
+//! page 0 or a marked extension; every accepted pack re-encodes to the first
 //! 3 + 25·n bytes of the input.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use ridx::extension::Extension;
 use ridx::{DecodeError, MESSAGE_SIZE, MessagePack, PackMode};
 
 /// The re-encoded pack equals the input's first 3 + 25·n bytes; slots past
@@ -27,9 +29,16 @@ fuzz_target!(|data: &[u8]| {
         assert!(pack.messages().eq(lenient.messages()));
         assert!((1..=9).contains(&pack.len()));
         assert!(data.len() >= 3 + MESSAGE_SIZE * pack.len());
-        // Inside a strict pack only an Authentication page 0 may fail on its own.
+        // Inside a strict pack only an Authentication page 0 (its limits) and a
+        // Self-ID marked as the extension whose body breaks a rule may fail on
+        // their own: both are reported in their entry, the pack is accepted.
         for (index, error) in pack.errors() {
-            assert!(matches!(error, DecodeError::OutOfRange { .. }), "{index}: {error:?}");
+            let bytes = pack.entries()[index].bytes();
+            match error {
+                DecodeError::OutOfRange { .. } => assert_eq!(bytes[0] >> 4, 0x2, "{index}: {error:?}"),
+                DecodeError::BadExtension { .. } => assert!(Extension::is_marked(&bytes), "{index}: {error:?}"),
+                _ => panic!("{index}: {error:?}"),
+            }
         }
         re_encodes(pack, data);
     }
