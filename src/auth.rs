@@ -154,6 +154,8 @@ fn check_first(last_page_index: u8, length: u8) -> Result<(), PageZeroLimit> {
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Authentication(Bytes);
 
+wire_image!(Authentication);
+
 impl Authentication {
     /// An authentication page with protocol version 2.
     pub fn new(auth_type: AuthType, page: AuthPage) -> Self {
@@ -180,20 +182,6 @@ impl Authentication {
         }
         Ok(Self(*b))
     }
-
-    /// Encodes the page.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
 
     code_field! {
         /// Authentication type.

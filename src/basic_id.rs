@@ -9,7 +9,7 @@
 //! | 22–24 | | reserved |
 
 use crate::wire::{self, Bytes, FieldSpec};
-use crate::{DecodeError, EncodeError, IdType, ProtocolVersion, UaType};
+use crate::{EncodeError, IdType, UaType};
 
 /// Field table (see `spec/fields.csv`).
 pub mod field {
@@ -55,21 +55,9 @@ impl UasId {
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct BasicId(Bytes);
 
-impl Default for BasicId {
-    /// Protocol version 2, every field zero on the wire.
-    fn default() -> Self {
-        Self::EMPTY
-    }
-}
+wire_image!(BasicId, checked by type MESSAGE_TYPE);
 
 impl BasicId {
-    /// Protocol version 2, every other byte zero.
-    pub const EMPTY: Self = {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
-        Self(b)
-    };
-
     /// Every byte zero (protocol version 0): the pack's filler.
     pub(crate) const ZEROS: Self = Self([0; 25]);
 
@@ -77,32 +65,6 @@ impl BasicId {
     pub fn new(id_type: IdType, ua_type: UaType, uas_id: UasId) -> Self {
         Self::EMPTY.with_id_type(id_type).with_ua_type(ua_type).with_uas_id(uas_id)
     }
-
-    /// Decodes a Basic ID. Only the type nibble is checked (as the reference does).
-    #[inline]
-    pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self(*bytes))
-    }
-
-    #[inline(always)]
-    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
 
     code_field! {
         /// ID type.

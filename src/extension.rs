@@ -611,6 +611,8 @@ pub enum Carriage {
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Extension(Bytes);
 
+wire_image!(Extension);
+
 impl Extension {
     /// An extension in the given carriage with protocol version 2.
     pub fn new(carriage: Carriage, body: ExtensionBody) -> Self {
@@ -680,8 +682,6 @@ impl Extension {
         if self.0[field::HEADER] >> 4 == NATIVE_MESSAGE_TYPE { Carriage::Native } else { Carriage::SelfId }
     }
 
-    protocol_version_field!();
-
     /// The extension's fields.
     pub fn body(&self) -> ExtensionBody {
         match ExtensionBody::decode(Self::body_bytes(&self.0)) {
@@ -712,18 +712,6 @@ impl Extension {
         let body = Self::body_bytes(&self.0);
         get_u16(body, field::LOCATION_TIMESTAMP) == location.timestamp().raw()
             && get_u16(body, field::UAS_ID_CHECK) == uas_id_check(&basic_id.uas_id().0)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> [u8; 25] {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
     }
 }
 

@@ -22,12 +22,10 @@
 //! | 23 | 7–4 / 3–0 | reserved / `ts_accuracy` |
 //! | 24 | | reserved |
 
-use crate::wire::{
-    self, Bytes, FieldSpec, get_bits, get_flag, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16, put_u32,
-};
+use crate::wire::{Bytes, FieldSpec, get_bits, get_flag, get_u8, get_u16, put_bits, put_u8, put_u16};
 use crate::{
-    Altitude, Angle, DecodeError, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed,
-    ProtocolVersion, SpeedAccuracy, Status, TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+    Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed, SpeedAccuracy, Status, TenthsAfterHour,
+    TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
 };
 
 /// Field table (see `spec/fields.csv`).
@@ -141,48 +139,9 @@ impl LocationReserved {
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Location(Bytes);
 
-impl Default for Location {
-    /// Protocol version 2, every field zero on the wire.
-    fn default() -> Self {
-        Self::EMPTY
-    }
-}
+wire_image!(Location, checked by type MESSAGE_TYPE);
 
 impl Location {
-    /// Protocol version 2, every other byte zero.
-    pub const EMPTY: Self = {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
-        Self(b)
-    };
-
-    /// Decodes a Location message. Only the type nibble is checked (as the
-    /// reference does): every value of every field is kept.
-    #[inline]
-    pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self(*bytes))
-    }
-
-    #[inline(always)]
-    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
-
     code_field! {
         /// Operational status.
         status / set_status / with_status: Status = field::STATUS
@@ -220,39 +179,29 @@ impl Location {
         write |b, v| put_u8(b, field::SPEED_VERTICAL, v.raw() as u8)
     }
 
-    wire_field! {
+    angle_field! {
         /// Latitude.
-        latitude / set_latitude / with_latitude: Angle,
-        read |b| Angle::from_raw(get_u32(b, field::LATITUDE) as i32),
-        write |b, v| put_u32(b, field::LATITUDE, v.raw() as u32)
+        latitude / set_latitude / with_latitude = field::LATITUDE
     }
 
-    wire_field! {
+    angle_field! {
         /// Longitude.
-        longitude / set_longitude / with_longitude: Angle,
-        read |b| Angle::from_raw(get_u32(b, field::LONGITUDE) as i32),
-        write |b, v| put_u32(b, field::LONGITUDE, v.raw() as u32)
+        longitude / set_longitude / with_longitude = field::LONGITUDE
     }
 
-    wire_field! {
+    altitude_field! {
         /// Barometric pressure altitude.
-        altitude_baro / set_altitude_baro / with_altitude_baro: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::ALTITUDE_BARO)),
-        write |b, v| put_u16(b, field::ALTITUDE_BARO, v.raw())
+        altitude_baro / set_altitude_baro / with_altitude_baro = field::ALTITUDE_BARO
     }
 
-    wire_field! {
+    altitude_field! {
         /// Geodetic (WGS-84 HAE) altitude.
-        altitude_geo / set_altitude_geo / with_altitude_geo: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::ALTITUDE_GEO)),
-        write |b, v| put_u16(b, field::ALTITUDE_GEO, v.raw())
+        altitude_geo / set_altitude_geo / with_altitude_geo = field::ALTITUDE_GEO
     }
 
-    wire_field! {
+    altitude_field! {
         /// Height above take-off or ground.
-        height / set_height / with_height: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::HEIGHT)),
-        write |b, v| put_u16(b, field::HEIGHT, v.raw())
+        height / set_height / with_height = field::HEIGHT
     }
 
     code_field! {
@@ -331,6 +280,7 @@ impl core::fmt::Debug for Location {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{Altitude, DecodeError};
     use proptest::prelude::*;
 
     #[test]

@@ -175,3 +175,83 @@ macro_rules! assert_setter {
         assert_eq!(m.$get(), donor.$get(), "{} reads back", stringify!($get));
     }};
 }
+
+/// `wire_field!` for a latitude or longitude (i32, 1e-7°).
+macro_rules! angle_field {
+    ($(#[$meta:meta])* $get:ident / $set:ident / $with:ident = $field:expr) => {
+        wire_field! {
+            $(#[$meta])*
+            $get / $set / $with : $crate::Angle,
+            read |b| $crate::Angle::from_raw($crate::wire::get_u32(b, $field) as i32),
+            write |b, v| $crate::wire::put_u32(b, $field, v.raw() as u32)
+        }
+    };
+}
+
+/// `wire_field!` for an altitude (u16, (m + 1000) / 0.5).
+macro_rules! altitude_field {
+    ($(#[$meta:meta])* $get:ident / $set:ident / $with:ident = $field:expr) => {
+        wire_field! {
+            $(#[$meta])*
+            $get / $set / $with : $crate::Altitude,
+            read |b| $crate::Altitude::from_raw($crate::wire::get_u16(b, $field)),
+            write |b, v| $crate::wire::put_u16(b, $field, v.raw())
+        }
+    };
+}
+
+/// What every message held as its wire image has: `encode`, `as_bytes` and
+/// the protocol version accessors; with `checked by type`, also `EMPTY`,
+/// `Default` and a `decode` that checks only the type nibble (the
+/// reference's rule for every message but Authentication).
+macro_rules! wire_image {
+    ($ty:ident) => {
+        impl $ty {
+            /// Encodes the message: its bytes.
+            #[inline(always)]
+            pub const fn encode(&self) -> $crate::wire::Bytes {
+                self.0
+            }
+
+            /// The wire image.
+            #[inline(always)]
+            pub const fn as_bytes(&self) -> &$crate::wire::Bytes {
+                &self.0
+            }
+
+            protocol_version_field!();
+        }
+    };
+    ($ty:ident, checked by type $message_type:expr) => {
+        wire_image!($ty);
+
+        impl Default for $ty {
+            /// Protocol version 2, every field zero on the wire.
+            fn default() -> Self {
+                Self::EMPTY
+            }
+        }
+
+        impl $ty {
+            /// Protocol version 2, every other byte zero.
+            pub const EMPTY: Self = {
+                let mut b = [0u8; $crate::MESSAGE_SIZE];
+                b[0] = $crate::wire::header($message_type, $crate::ProtocolVersion::F3411_22);
+                Self(b)
+            };
+
+            /// Decodes the message. Only the type nibble is checked (as the
+            /// reference does): every value of every field is kept.
+            #[inline]
+            pub fn decode(bytes: &$crate::wire::Bytes) -> Result<Self, $crate::DecodeError> {
+                $crate::wire::expect_type(bytes, $message_type)?;
+                Ok(Self(*bytes))
+            }
+
+            #[inline(always)]
+            pub(crate) const fn decode_unchecked(b: &$crate::wire::Bytes) -> Self {
+                Self(*b)
+            }
+        }
+    };
+}

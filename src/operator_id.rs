@@ -8,7 +8,7 @@
 //! | 22–24 | reserved |
 
 use crate::wire::{self, Bytes, FieldSpec};
-use crate::{DecodeError, EncodeError, OperatorIdType, ProtocolVersion};
+use crate::{EncodeError, OperatorIdType};
 
 /// Field table (see `spec/fields.csv`).
 #[allow(missing_docs)]
@@ -30,21 +30,9 @@ pub const MESSAGE_TYPE: u8 = 0x5;
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct OperatorId(Bytes);
 
-impl Default for OperatorId {
-    /// Protocol version 2, every field zero on the wire.
-    fn default() -> Self {
-        Self::EMPTY
-    }
-}
+wire_image!(OperatorId, checked by type MESSAGE_TYPE);
 
 impl OperatorId {
-    /// Protocol version 2, every other byte zero.
-    pub const EMPTY: Self = {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
-        Self(b)
-    };
-
     /// An Operator ID from text, as `strncpy` (at most 20 bytes).
     pub fn from_text(operator_id_type: OperatorIdType, text: &[u8]) -> Result<Self, EncodeError> {
         Ok(Self::EMPTY.with_operator_id_type(operator_id_type).with_operator_id(wire::text_slot("operator_id", text)?))
@@ -55,32 +43,6 @@ impl OperatorId {
         let f = field::OPERATOR_ID;
         wire::until_nul(&self.0[f.byte..f.byte + f.len()])
     }
-
-    /// Decodes an Operator ID message.
-    #[inline]
-    pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self(*bytes))
-    }
-
-    #[inline(always)]
-    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
 
     wire_field! {
         /// Operator ID type.

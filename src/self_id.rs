@@ -7,7 +7,7 @@
 //! | 2–24 | `desc`, 23 bytes of text, NUL-padded |
 
 use crate::wire::{self, Bytes, FieldSpec};
-use crate::{DecodeError, DescType, EncodeError, ProtocolVersion};
+use crate::{DescType, EncodeError};
 
 /// Field table (see `spec/fields.csv`).
 #[allow(missing_docs)]
@@ -28,21 +28,9 @@ pub const MESSAGE_TYPE: u8 = 0x3;
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct SelfId(Bytes);
 
-impl Default for SelfId {
-    /// Protocol version 2, every field zero on the wire.
-    fn default() -> Self {
-        Self::EMPTY
-    }
-}
+wire_image!(SelfId, checked by type MESSAGE_TYPE);
 
 impl SelfId {
-    /// Protocol version 2, every other byte zero.
-    pub const EMPTY: Self = {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
-        Self(b)
-    };
-
     /// A Self-ID from text, as `strncpy` (at most 23 bytes).
     pub fn from_text(desc_type: DescType, text: &[u8]) -> Result<Self, EncodeError> {
         Ok(Self::EMPTY.with_desc_type(desc_type).with_desc(wire::text_slot("desc", text)?))
@@ -52,32 +40,6 @@ impl SelfId {
     pub fn text(&self) -> &[u8] {
         wire::until_nul(&self.0[field::DESC.byte..])
     }
-
-    /// Decodes a Self-ID message.
-    #[inline]
-    pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self(*bytes))
-    }
-
-    #[inline(always)]
-    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
 
     wire_field! {
         /// Description type.

@@ -18,11 +18,8 @@
 //! | 20–23 | | `timestamp` (u32, s since 2019-01-01 00:00 UTC) |
 //! | 24 | | reserved |
 
-use crate::wire::{self, Bytes, FieldSpec, get_bits, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16, put_u32};
-use crate::{
-    Altitude, Angle, AreaRadius, CategoryEu, ClassEu, ClassificationType, DecodeError, EncodeError,
-    OperatorLocationType, ProtocolVersion, Since2019,
-};
+use crate::wire::{Bytes, FieldSpec, get_bits, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16, put_u32};
+use crate::{AreaRadius, CategoryEu, ClassEu, ClassificationType, EncodeError, OperatorLocationType, Since2019};
 
 /// Field table (see `spec/fields.csv`).
 #[allow(missing_docs)]
@@ -111,47 +108,9 @@ impl SystemReserved {
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct System(Bytes);
 
-impl Default for System {
-    /// Protocol version 2, every field zero on the wire.
-    fn default() -> Self {
-        Self::EMPTY
-    }
-}
+wire_image!(System, checked by type MESSAGE_TYPE);
 
 impl System {
-    /// Protocol version 2, every other byte zero.
-    pub const EMPTY: Self = {
-        let mut b = [0u8; 25];
-        b[0] = wire::header(MESSAGE_TYPE, ProtocolVersion::F3411_22);
-        Self(b)
-    };
-
-    /// Decodes a System message. Only the type nibble is checked (as the reference does).
-    #[inline]
-    pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Ok(Self(*bytes))
-    }
-
-    #[inline(always)]
-    pub(crate) const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    /// Encodes the message.
-    #[inline(always)]
-    pub const fn encode(&self) -> Bytes {
-        self.0
-    }
-
-    /// The wire image.
-    #[inline(always)]
-    pub const fn as_bytes(&self) -> &Bytes {
-        &self.0
-    }
-
-    protocol_version_field!();
-
     code_field! {
         /// Source of the operator location.
         operator_location_type / set_operator_location_type / with_operator_location_type: OperatorLocationType =
@@ -165,18 +124,14 @@ impl System {
             field::CLASSIFICATION_TYPE
     }
 
-    wire_field! {
+    angle_field! {
         /// Operator latitude.
-        operator_latitude / set_operator_latitude / with_operator_latitude: Angle,
-        read |b| Angle::from_raw(get_u32(b, field::OPERATOR_LATITUDE) as i32),
-        write |b, v| put_u32(b, field::OPERATOR_LATITUDE, v.raw() as u32)
+        operator_latitude / set_operator_latitude / with_operator_latitude = field::OPERATOR_LATITUDE
     }
 
-    wire_field! {
+    angle_field! {
         /// Operator longitude.
-        operator_longitude / set_operator_longitude / with_operator_longitude: Angle,
-        read |b| Angle::from_raw(get_u32(b, field::OPERATOR_LONGITUDE) as i32),
-        write |b, v| put_u32(b, field::OPERATOR_LONGITUDE, v.raw() as u32)
+        operator_longitude / set_operator_longitude / with_operator_longitude = field::OPERATOR_LONGITUDE
     }
 
     wire_field! {
@@ -193,18 +148,14 @@ impl System {
         write |b, v| put_u8(b, field::AREA_RADIUS, v.raw())
     }
 
-    wire_field! {
+    altitude_field! {
         /// Area ceiling (geodetic).
-        area_ceiling / set_area_ceiling / with_area_ceiling: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::AREA_CEILING)),
-        write |b, v| put_u16(b, field::AREA_CEILING, v.raw())
+        area_ceiling / set_area_ceiling / with_area_ceiling = field::AREA_CEILING
     }
 
-    wire_field! {
+    altitude_field! {
         /// Area floor (geodetic).
-        area_floor / set_area_floor / with_area_floor: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::AREA_FLOOR)),
-        write |b, v| put_u16(b, field::AREA_FLOOR, v.raw())
+        area_floor / set_area_floor / with_area_floor = field::AREA_FLOOR
     }
 
     code_field! {
@@ -217,11 +168,9 @@ impl System {
         class_eu / set_class_eu / with_class_eu: ClassEu = field::CLASS_EU
     }
 
-    wire_field! {
+    altitude_field! {
         /// Operator geodetic altitude.
-        operator_altitude_geo / set_operator_altitude_geo / with_operator_altitude_geo: Altitude,
-        read |b| Altitude::from_raw(get_u16(b, field::OPERATOR_ALTITUDE_GEO)),
-        write |b, v| put_u16(b, field::OPERATOR_ALTITUDE_GEO, v.raw())
+        operator_altitude_geo / set_operator_altitude_geo / with_operator_altitude_geo = field::OPERATOR_ALTITUDE_GEO
     }
 
     wire_field! {
