@@ -268,29 +268,33 @@ impl Grid {
         drop(fill);
         drop(keys);
 
+        // One gather pass in grid order: `order` is a random permutation of
+        // the fleet, so each aircraft's terms are read once (five separate
+        // gathers cost five cache misses per aircraft).
         let directional = profile.uses_direction();
-        let xs: Vec<f64> = order.iter().map(|&t| terms[t].position[0]).collect();
-        let ys: Vec<f64> = order.iter().map(|&t| terms[t].position[1]).collect();
-        let hs: Vec<f64> = order.iter().map(|&t| reach[t]).collect();
-        // Aircraft p only needs to look as far as `h_p + max h`.
-        let rs: Vec<f64> = hs.iter().map(|&h| (h + h_max) * (1.0 + 1e-12) + slack).collect();
-        let exact: Vec<Exact> = order
-            .iter()
-            .map(|&t| {
-                let v = if directional { terms[t].velocity } else { None };
-                let [vx, vy] = v.unwrap_or([0.0; 2]);
-                Exact {
-                    airframe: terms[t].airframe_m,
-                    localization: terms[t].localization_m,
-                    speed: terms[t].speed_mps,
-                    interval: terms[t].interval_s,
-                    vx,
-                    vy,
-                    orig: ids[t],
-                    directional: v.is_some(),
-                }
-            })
-            .collect();
+        let (mut xs, mut ys, mut hs, mut rs) =
+            (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+        let mut exact: Vec<Exact> = Vec::with_capacity(n);
+        for &t in &order {
+            let (term, h) = (&terms[t], reach[t]);
+            xs.push(term.position[0]);
+            ys.push(term.position[1]);
+            hs.push(h);
+            // Aircraft p only needs to look as far as `h_p + max h`.
+            rs.push((h + h_max) * (1.0 + 1e-12) + slack);
+            let v = if directional { term.velocity } else { None };
+            let [vx, vy] = v.unwrap_or([0.0; 2]);
+            exact.push(Exact {
+                airframe: term.airframe_m,
+                localization: term.localization_m,
+                speed: term.speed_mps,
+                interval: term.interval_s,
+                vx,
+                vy,
+                orig: ids[t],
+                directional: v.is_some(),
+            });
+        }
         Some(Grid { xs, ys, hs, rs, exact, start, nx, ny, x0, y0, w, hgt, slack })
     }
 
