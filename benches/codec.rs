@@ -12,8 +12,9 @@
 //! reference (the work cannot be dropped as dead). Not by value: criterion's
 //! by-value `black_box` of a returned 40-byte `Result` reloads it with wide
 //! loads that straddle the narrower stores that wrote it, a store-forwarding
-//! stall of ~5 ns on this machine that would be measured instead of the
-//! decode (a bare 25-byte copy measures 8.3 ns that way, 2.8 ns this way).
+//! stall that would be measured instead of the decode (a bare type check and
+//! 25-byte copy measured 8.3 ns per call that way, and 2.8 ns per message over
+//! a stream of 1024 with each result kept by reference).
 
 use std::hint::black_box;
 

@@ -671,10 +671,9 @@ impl Extension {
     }
 
     fn body_bytes(bytes: &Bytes) -> &[u8; BODY_LEN] {
-        match bytes.last_chunk::<BODY_LEN>() {
-            Some(body) => body,
-            None => &[0; BODY_LEN], // unreachable: BODY is the last 21 of 25 bytes
-        }
+        // field::BODY is bytes 4–24.
+        let [_, _, _, _, body @ ..] = bytes;
+        body
     }
 
     /// The carrying message.

@@ -105,10 +105,8 @@ impl ReservedMessage {
 
     /// Bytes 1–24.
     pub fn payload(&self) -> &[u8; 24] {
-        match self.0.last_chunk::<24>() {
-            Some(payload) => payload,
-            None => &[0; 24], // unreachable: 24 of 25 bytes
-        }
+        let [_, payload @ ..] = &self.0;
+        payload
     }
 
     #[inline(always)]

@@ -104,7 +104,7 @@ fn undecodable_error(bytes: &Bytes, present: u8) -> Option<DecodeError> {
 }
 
 /// Filler of the slots past `len` (never seen: `entries()` stops at `len`).
-/// All-zero bytes, so filling nine slots is a `memset`, not a copy.
+/// All-zero bytes, so the compiler may fill the nine slots with a `memset`.
 const EMPTY: PackEntry = PackEntry::Message(Message::BasicId(crate::BasicId::ZEROS));
 
 /// A decoded or built message pack.
@@ -149,14 +149,9 @@ impl MessagePack {
     /// BLE 5 frames, is ignored).
     #[inline]
     pub fn decode(bytes: &[u8], mode: PackMode) -> Result<Self, DecodeError> {
-        // Built in the return value itself, so the ~330-byte pack is not moved.
-        let mut out = Ok(Self::EMPTY);
-        if let Ok(pack) = &mut out
-            && let Err(e) = pack.decode_into(bytes, mode)
-        {
-            out = Err(e);
-        }
-        out
+        let mut pack = Self::EMPTY;
+        pack.decode_into(bytes, mode)?;
+        Ok(pack)
     }
 
     /// A pack of no messages, the starting point of [`MessagePack::decode_into`].
@@ -209,21 +204,8 @@ impl MessagePack {
                 *entry = PackEntry::Undecodable { bytes: message, present: rest.len() as u8 };
                 continue;
             };
-            if strict {
-                let message_type = message[0] >> 4;
-                let index = Some(i as u8);
-                let reason = match message_type {
-                    0xF => Some(PackError::Nested),
-                    0x6..=0xE => Some(PackError::ReservedType { message_type }),
-                    t => {
-                        let t = t as usize;
-                        seen[t] += 1;
-                        (seen[t] > MAX_PER_TYPE[t]).then_some(PackError::TooMany { message_type, max: MAX_PER_TYPE[t] })
-                    }
-                };
-                if let Some(reason) = reason {
-                    return Err(DecodeError::BadPack { index, reason });
-                }
+            if strict && let Err(reason) = count_type(&mut seen, message[0] >> 4) {
+                return Err(DecodeError::BadPack { index: Some(i as u8), reason });
             }
             // Each type's arm stores its own variant straight into the slot.
             Message::decode_into(
@@ -293,20 +275,25 @@ fn check_content(types: &[u8]) -> Result<(), (Option<u8>, PackError)> {
     }
     let mut seen = [0u8; 6];
     for (i, &message_type) in types.iter().enumerate() {
-        let index = Some(i as u8);
-        match message_type {
-            0xF => return Err((index, PackError::Nested)),
-            0x6..=0xE => return Err((index, PackError::ReservedType { message_type })),
-            _ => {
-                let t = message_type as usize;
-                seen[t] += 1;
-                if seen[t] > MAX_PER_TYPE[t] {
-                    return Err((index, PackError::TooMany { message_type, max: MAX_PER_TYPE[t] }));
-                }
-            }
-        }
+        count_type(&mut seen, message_type).map_err(|reason| (Some(i as u8), reason))?;
     }
     Ok(())
+}
+
+/// `checkPackContent`'s rule for the next message of a pack, of type
+/// `message_type`, given how many of each standard type came before.
+#[inline(always)]
+fn count_type(seen: &mut [u8; 6], message_type: u8) -> Result<(), PackError> {
+    match message_type {
+        0xF => Err(PackError::Nested),
+        0x6..=0xE => Err(PackError::ReservedType { message_type }),
+        _ => {
+            let t = usize::from(message_type);
+            let (Some(n), Some(&max)) = (seen.get_mut(t), MAX_PER_TYPE.get(t)) else { return Ok(()) };
+            *n += 1;
+            if *n > max { Err(PackError::TooMany { message_type, max }) } else { Ok(()) }
+        }
+    }
 }
 
 /// An encoded pack: a 228-byte buffer and its used length.
