@@ -172,15 +172,17 @@ impl Authentication {
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
         wire::expect_type(bytes, MESSAGE_TYPE)?;
-        Self::decode_unchecked(bytes)
+        Self::check_page(bytes)?;
+        Ok(Self(*bytes))
     }
 
+    /// The page rules of [`Authentication::decode`], the type aside.
     #[inline]
-    pub(crate) fn decode_unchecked(b: &Bytes) -> Result<Self, DecodeError> {
+    pub(crate) fn check_page(b: &Bytes) -> Result<(), DecodeError> {
         if wire::get_bits(b, field::DATA_PAGE) == 0 {
             check_first(wire::get_u8(b, field::LAST_PAGE_INDEX), wire::get_u8(b, field::LENGTH))?;
         }
-        Ok(Self(*b))
+        Ok(())
     }
 
     code_field! {

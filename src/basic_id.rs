@@ -58,9 +58,6 @@ pub struct BasicId(Bytes);
 wire_image!(BasicId, checked by type MESSAGE_TYPE);
 
 impl BasicId {
-    /// Every byte zero (protocol version 0): the pack's filler.
-    pub(crate) const ZEROS: Self = Self([0; 25]);
-
     /// A Basic ID with reserved bytes zero and protocol version 2.
     pub fn new(id_type: IdType, ua_type: UaType, uas_id: UasId) -> Self {
         Self::EMPTY.with_id_type(id_type).with_ua_type(ua_type).with_uas_id(uas_id)

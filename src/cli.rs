@@ -293,7 +293,7 @@ pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
 fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, crate::DecodeError> {
     Ok(match crate::decode(bytes)? {
         Payload::Message(m) => alloc::vec![m],
-        Payload::Pack(p) => p.messages().copied().collect(),
+        Payload::Pack(p) => p.messages().collect(),
     })
 }
 

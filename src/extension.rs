@@ -651,6 +651,12 @@ impl Extension {
         if !Self::is_marked(bytes) {
             return Err(crate::DecodeError::WrongType { expected: SELF_ID_MESSAGE_TYPE, actual: bytes[0] >> 4 });
         }
+        Self::check_body(bytes)?;
+        Ok(Self(*bytes))
+    }
+
+    /// The body rules of [`Extension::decode`], for a marked message.
+    pub(crate) fn check_body(bytes: &[u8; 25]) -> Result<(), crate::DecodeError> {
         ExtensionBody::decode(Self::body_bytes(bytes)).map_err(|e| crate::DecodeError::BadExtension {
             field: e.field(),
             value: match e {
@@ -667,7 +673,7 @@ impl Extension {
                 _ => crate::ExtensionRule::OutOfRange,
             },
         })?;
-        Ok(Self(*bytes))
+        Ok(())
     }
 
     fn body_bytes(bytes: &Bytes) -> &[u8; BODY_LEN] {

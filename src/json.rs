@@ -614,16 +614,15 @@ impl From<&MessagePack> for MessagePackJson {
             protocol_version: p.protocol_version.code() as i64,
             messages: p
                 .entries()
-                .iter()
                 .map(|e| match e {
-                    PackEntry::Message(m) => PackEntryJson::Message(m.into()),
+                    PackEntry::Message(m) => PackEntryJson::Message((&m).into()),
                     PackEntry::Undecodable { bytes, .. } => match e.error() {
-                        Some(error) => PackEntryJson::Undecodable { error: ErrorJson::from(&error), hex: hex(bytes) },
+                        Some(error) => PackEntryJson::Undecodable { error: ErrorJson::from(&error), hex: hex(&bytes) },
                         // Only a hand-built entry holds 25 bytes that decode: show what they hold.
-                        None => match Message::decode(bytes) {
+                        None => match Message::decode(&bytes) {
                             Ok(m) => PackEntryJson::Message((&m).into()),
                             Err(error) => {
-                                PackEntryJson::Undecodable { error: ErrorJson::from(&error), hex: hex(bytes) }
+                                PackEntryJson::Undecodable { error: ErrorJson::from(&error), hex: hex(&bytes) }
                             }
                         },
                     },

@@ -220,6 +220,12 @@ macro_rules! wire_image {
             }
 
             protocol_version_field!();
+
+            /// The value of bytes already checked (by [`crate::message::Kind::of`]).
+            #[inline(always)]
+            pub(crate) const fn from_checked(b: &$crate::wire::Bytes) -> Self {
+                Self(*b)
+            }
         }
     };
     ($ty:ident, checked by type $message_type:expr) => {
@@ -246,11 +252,6 @@ macro_rules! wire_image {
             pub fn decode(bytes: &$crate::wire::Bytes) -> Result<Self, $crate::DecodeError> {
                 $crate::wire::expect_type(bytes, $message_type)?;
                 Ok(Self(*bytes))
-            }
-
-            #[inline(always)]
-            pub(crate) const fn decode_unchecked(b: &$crate::wire::Bytes) -> Self {
-                Self(*b)
             }
         }
     };

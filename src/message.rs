@@ -110,11 +110,6 @@ impl ReservedMessage {
     }
 
     #[inline(always)]
-    const fn decode_unchecked(b: &Bytes) -> Self {
-        Self(*b)
-    }
-
-    #[inline(always)]
     const fn encode(&self) -> Bytes {
         self.0
     }
@@ -127,6 +122,43 @@ impl core::fmt::Debug for ReservedMessage {
             .field("protocol_version", &self.protocol_version())
             .field("payload", self.payload())
             .finish()
+    }
+}
+
+/// Which [`Message`] variant 25 bytes decode to: the one place where every
+/// type's decoding rules are applied. The variants' values are then built
+/// without a check ([`Message::from_checked`]); a pack keeps the kind of
+/// each slot beside its bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum Kind {
+    BasicId,
+    Location,
+    Authentication,
+    SelfId,
+    System,
+    OperatorId,
+    Reserved,
+    Extension,
+}
+
+impl Kind {
+    /// Checks `bytes` as [`Message::decode`] does and says which variant
+    /// they are: only an Authentication page 0 (`decodeAuthMessage`'s
+    /// limits), a marked extension with a bad body (spec/extension.md) and
+    /// a nested pack are refused; every other type keeps every value.
+    #[inline(always)]
+    pub(crate) fn of(bytes: &Bytes) -> Result<Self, DecodeError> {
+        match bytes[0] >> 4 {
+            0x0 => Ok(Self::BasicId),
+            0x1 => Ok(Self::Location),
+            0x2 => Authentication::check_page(bytes).map(|()| Self::Authentication),
+            0x3 | 0xE if Extension::is_marked(bytes) => Extension::check_body(bytes).map(|()| Self::Extension),
+            0x3 => Ok(Self::SelfId),
+            0x4 => Ok(Self::System),
+            0x5 => Ok(Self::OperatorId),
+            0xF => Err(DecodeError::UnknownType { message_type: 0xF }),
+            _ => Ok(Self::Reserved),
+        }
     }
 }
 
@@ -156,37 +188,36 @@ impl Message {
     /// `UnknownType { message_type: 0xF }`: use [`decode`] or [`MessagePack`].
     #[inline]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        Self::decode_into(bytes, (), |(), m| Ok(m), |(), e| Err(e))
+        Kind::of(bytes).map(|kind| Self::from_checked(kind, bytes))
     }
 
-    /// The one decoder of every type: hands `out` and the message to `ok`,
-    /// or `out` and the error to `err`. Each type's arm builds its result
-    /// on its own, so a caller that wants something other than a `Result`
-    /// (a pack writing its entries in place) gets it without first
-    /// building a `Result` and then moving the message out of it.
+    /// The message of bytes that [`Kind::of`] classified as `kind`.
     #[inline(always)]
-    pub(crate) fn decode_into<C, R>(
-        bytes: &Bytes,
-        out: C,
-        ok: impl FnOnce(C, Self) -> R,
-        err: impl FnOnce(C, DecodeError) -> R,
-    ) -> R {
-        match bytes[0] >> 4 {
-            0x0 => ok(out, Self::BasicId(BasicId::decode_unchecked(bytes))),
-            0x1 => ok(out, Self::Location(Location::decode_unchecked(bytes))),
-            0x2 => match Authentication::decode_unchecked(bytes) {
-                Ok(m) => ok(out, Self::Authentication(m)),
-                Err(e) => err(out, e),
-            },
-            0x3 | 0xE if Extension::is_marked(bytes) => match Extension::decode(bytes) {
-                Ok(m) => ok(out, Self::Extension(m)),
-                Err(e) => err(out, e),
-            },
-            0x3 => ok(out, Self::SelfId(SelfId::decode_unchecked(bytes))),
-            0x4 => ok(out, Self::System(System::decode_unchecked(bytes))),
-            0x5 => ok(out, Self::OperatorId(OperatorId::decode_unchecked(bytes))),
-            0xF => err(out, DecodeError::UnknownType { message_type: 0xF }),
-            _ => ok(out, Self::Reserved(ReservedMessage::decode_unchecked(bytes))),
+    pub(crate) const fn from_checked(kind: Kind, bytes: &Bytes) -> Self {
+        match kind {
+            Kind::BasicId => Self::BasicId(BasicId::from_checked(bytes)),
+            Kind::Location => Self::Location(Location::from_checked(bytes)),
+            Kind::Authentication => Self::Authentication(Authentication::from_checked(bytes)),
+            Kind::SelfId => Self::SelfId(SelfId::from_checked(bytes)),
+            Kind::System => Self::System(System::from_checked(bytes)),
+            Kind::OperatorId => Self::OperatorId(OperatorId::from_checked(bytes)),
+            Kind::Reserved => Self::Reserved(ReservedMessage(*bytes)),
+            Kind::Extension => Self::Extension(Extension::from_checked(bytes)),
+        }
+    }
+
+    /// The variant this message is.
+    #[inline(always)]
+    pub(crate) const fn kind(&self) -> Kind {
+        match self {
+            Self::BasicId(_) => Kind::BasicId,
+            Self::Location(_) => Kind::Location,
+            Self::Authentication(_) => Kind::Authentication,
+            Self::SelfId(_) => Kind::SelfId,
+            Self::System(_) => Kind::System,
+            Self::OperatorId(_) => Kind::OperatorId,
+            Self::Reserved(_) => Kind::Reserved,
+            Self::Extension(_) => Kind::Extension,
         }
     }
 

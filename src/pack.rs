@@ -16,6 +16,7 @@
 //! native extension, excess counts — and reports each one it could not, with
 //! its index and error; it refuses only a header it cannot split into messages.
 
+use crate::message::Kind;
 use crate::wire::Bytes;
 use crate::{DecodeError, EncodeError, MESSAGE_SIZE, Message, PackError, ProtocolVersion};
 
@@ -103,17 +104,21 @@ fn undecodable_error(bytes: &Bytes, present: u8) -> Option<DecodeError> {
     Message::decode(bytes).err()
 }
 
-/// Filler of the slots past `len` (never seen: `entries()` stops at `len`).
-/// All-zero bytes, so the compiler may fill the nine slots with a `memset`.
-const EMPTY: PackEntry = PackEntry::Message(Message::BasicId(crate::BasicId::ZEROS));
-
 /// A decoded or built message pack.
-#[derive(Debug, Clone)]
+///
+/// Kept as the wire has it: each slot's 25 bytes, beside the [`Kind`] its
+/// bytes were checked to be (or none: undecodable). Decoding checks the
+/// header and classifies the nine type nibbles, then copies the slots; the
+/// [`PackEntry`] values are built when read, without a second check.
+#[derive(Clone)]
 pub struct MessagePack {
     /// Protocol version nibble of the pack header.
     pub protocol_version: ProtocolVersion,
     len: u8,
-    entries: [PackEntry; MAX_MESSAGES],
+    /// Message bytes the decoded pack held: 25·`len` unless it was cut short.
+    present: u8,
+    kinds: [Option<Kind>; MAX_MESSAGES],
+    slots: [Bytes; MAX_MESSAGES],
 }
 
 impl MessagePack {
@@ -138,85 +143,61 @@ impl MessagePack {
             let count = messages.len().min(255) as u8;
             return Err(EncodeError::BadPack { index: None, reason: PackError::MessageCount { count } });
         }
-        let mut entries = [EMPTY; MAX_MESSAGES];
-        for (slot, m) in entries.iter_mut().zip(messages) {
-            *slot = PackEntry::Message(*m);
+        let mut pack = Self::EMPTY;
+        for ((kind, slot), m) in pack.kinds.iter_mut().zip(&mut pack.slots).zip(messages) {
+            *kind = Some(m.kind());
+            *slot = m.encode();
         }
-        Ok(Self { protocol_version: ProtocolVersion::default(), len: messages.len() as u8, entries })
+        pack.len = messages.len() as u8;
+        pack.present = (messages.len() * MESSAGE_SIZE) as u8;
+        Ok(pack)
     }
 
     /// Decodes a pack from `bytes` (3 + 25·n bytes; trailing padding, as in
     /// BLE 5 frames, is ignored).
     #[inline]
     pub fn decode(bytes: &[u8], mode: PackMode) -> Result<Self, DecodeError> {
-        let mut pack = Self::EMPTY;
+        // Written out rather than `Self::EMPTY`: a `memset`, where the
+        // constant would be copied from read-only data.
+        let mut pack = Self {
+            protocol_version: ProtocolVersion::F3411_22,
+            len: 0,
+            present: 0,
+            kinds: [None; MAX_MESSAGES],
+            slots: [[0; MESSAGE_SIZE]; MAX_MESSAGES],
+        };
         pack.decode_into(bytes, mode)?;
         Ok(pack)
     }
 
     /// A pack of no messages, the starting point of [`MessagePack::decode_into`].
-    pub const EMPTY: Self =
-        Self { protocol_version: ProtocolVersion::F3411_22, len: 0, entries: [EMPTY; MAX_MESSAGES] };
+    pub const EMPTY: Self = Self {
+        protocol_version: ProtocolVersion::F3411_22,
+        len: 0,
+        present: 0,
+        kinds: [None; MAX_MESSAGES],
+        slots: [[0; MESSAGE_SIZE]; MAX_MESSAGES],
+    };
 
     /// [`MessagePack::decode`] into an existing value (a receiver's scratch
     /// pack), so nothing is moved: on success `self` holds the pack, on error
     /// it holds no message (`len() == 0`).
     pub fn decode_into(&mut self, bytes: &[u8], mode: PackMode) -> Result<(), DecodeError> {
         self.len = 0;
-        let header = match bytes {
-            [a, b, c, ..] => [*a, *b, *c],
-            _ => return Err(DecodeError::Length { expected: field::MESSAGES, actual: bytes.len() }),
-        };
-        if header[0] >> 4 != MESSAGE_TYPE {
-            return Err(DecodeError::WrongType { expected: MESSAGE_TYPE, actual: header[0] >> 4 });
+        let header = check_header(bytes, mode)?;
+        // The whole slots the bytes hold, and (lenient only) the one cut short.
+        let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
+        let whole = &whole[..whole.len().min(header.count)];
+        classify(whole, mode, &mut self.kinds)?;
+        self.slots[..whole.len()].copy_from_slice(whole);
+        if whole.len() < header.count {
+            self.kinds[whole.len()..header.count].fill(None);
+            self.slots[whole.len()..header.count].fill([0; MESSAGE_SIZE]);
+            self.slots[whole.len()][..rest.len()].copy_from_slice(rest);
         }
-        let bad = |reason| DecodeError::BadPack { index: None, reason };
-        // Reference `decodeMessagePack`: "SingleMessageSize != ODID_MESSAGE_SIZE" fails.
-        let size = header[field::SINGLE_MESSAGE_SIZE];
-        if size as usize != MESSAGE_SIZE {
-            return Err(bad(PackError::MessageSize { size }));
-        }
-        let count = header[field::MSG_PACK_SIZE];
-        // checkPackContent: "MsgPackSize < 1 || MsgPackSize > ODID_PACK_MAX_MESSAGES" fails.
-        // A lenient receiver accepts an empty pack (seen in BLE 5 captures).
-        if count as usize > MAX_MESSAGES || (mode == PackMode::Strict && count == 0) {
-            return Err(bad(PackError::MessageCount { count }));
-        }
-        let strict = mode == PackMode::Strict;
-        let needed = field::MESSAGES + count as usize * MESSAGE_SIZE;
-        if strict && bytes.len() < needed {
-            return Err(bad(PackError::Truncated { needed, actual: bytes.len() }));
-        }
-        // One pass: checkPackContent's rules on each type nibble, in order
-        // (so the first offending index is reported, as by the reference),
-        // then the slot is decoded straight into its entry.
-        let mut seen = [0u8; 6];
-        let count = (count as usize).min(MAX_MESSAGES);
-        for i in 0..count {
-            let start = field::MESSAGES + i * MESSAGE_SIZE;
-            let entry = &mut self.entries[i];
-            let Some(message) = bytes.get(start..start + MESSAGE_SIZE).and_then(|m| m.first_chunk::<MESSAGE_SIZE>())
-            else {
-                // Only a lenient decode gets here: a pack cut short.
-                let rest = bytes.get(start..).unwrap_or(&[]);
-                let mut message = [0u8; MESSAGE_SIZE];
-                message[..rest.len()].copy_from_slice(rest);
-                *entry = PackEntry::Undecodable { bytes: message, present: rest.len() as u8 };
-                continue;
-            };
-            if strict && let Err(reason) = count_type(&mut seen, message[0] >> 4) {
-                return Err(DecodeError::BadPack { index: Some(i as u8), reason });
-            }
-            // Each type's arm stores its own variant straight into the slot.
-            Message::decode_into(
-                message,
-                entry,
-                |entry, m| *entry = PackEntry::Message(m),
-                |entry, _| *entry = PackEntry::Undecodable { bytes: *message, present: MESSAGE_SIZE as u8 },
-            );
-        }
-        self.protocol_version = ProtocolVersion::from_wire(header[0]);
-        self.len = count as u8;
+        self.protocol_version = header.protocol_version;
+        self.len = header.count as u8;
+        self.present = header.present;
         Ok(())
     }
 
@@ -231,19 +212,37 @@ impl MessagePack {
         self.len == 0
     }
 
+    /// The slot at `index`, if the pack has one there.
+    pub fn entry(&self, index: usize) -> Option<PackEntry> {
+        (index < self.len()).then(|| self.slot(index))
+    }
+
     /// Every slot, in order.
-    pub fn entries(&self) -> &[PackEntry] {
-        &self.entries[..self.len as usize]
+    pub fn entries(&self) -> impl ExactSizeIterator<Item = PackEntry> + DoubleEndedIterator + '_ {
+        (0..self.len()).map(|i| self.slot(i))
     }
 
     /// The decoded messages, in order.
-    pub fn messages(&self) -> impl Iterator<Item = &Message> {
-        self.entries().iter().filter_map(PackEntry::message)
+    pub fn messages(&self) -> impl DoubleEndedIterator<Item = Message> + '_ {
+        let slots = self.kinds.iter().zip(&self.slots).take(self.len());
+        slots.filter_map(|(kind, bytes)| kind.map(|kind| Message::from_checked(kind, bytes)))
     }
 
     /// The slots that did not decode: (index, error).
     pub fn errors(&self) -> impl Iterator<Item = (usize, DecodeError)> + '_ {
-        self.entries().iter().enumerate().filter_map(|(i, e)| e.error().map(|err| (i, err)))
+        self.entries().enumerate().filter_map(|(i, e)| e.error().map(|err| (i, err)))
+    }
+
+    /// Slot `i` (< `len`) as a value.
+    #[inline]
+    fn slot(&self, i: usize) -> PackEntry {
+        match self.kinds[i] {
+            Some(kind) => PackEntry::Message(Message::from_checked(kind, &self.slots[i])),
+            None => {
+                let present = (self.present as usize).saturating_sub(i * MESSAGE_SIZE).min(MESSAGE_SIZE);
+                PackEntry::Undecodable { bytes: self.slots[i], present: present as u8 }
+            }
+        }
     }
 
     /// Encodes the pack: 3 + 25·n bytes.
@@ -252,21 +251,157 @@ impl MessagePack {
         bytes[0] = (MESSAGE_TYPE << 4) | self.protocol_version.code();
         bytes[field::SINGLE_MESSAGE_SIZE] = MESSAGE_SIZE as u8;
         bytes[field::MSG_PACK_SIZE] = self.len;
-        for (entry, chunk) in self.entries().iter().zip(bytes[field::MESSAGES..].chunks_exact_mut(MESSAGE_SIZE)) {
-            chunk.copy_from_slice(&entry.bytes());
-        }
-        EncodedPack { bytes, len: field::MESSAGES + self.len() * MESSAGE_SIZE }
+        let messages = self.slots[..self.len()].as_flattened();
+        let len = field::MESSAGES + messages.len();
+        bytes[field::MESSAGES..len].copy_from_slice(messages);
+        EncodedPack { bytes, len }
     }
 }
 
 impl PartialEq for MessagePack {
     /// Same header and same slots (the filler past `len` is not compared).
     fn eq(&self, other: &Self) -> bool {
-        self.protocol_version == other.protocol_version && self.entries() == other.entries()
+        self.protocol_version == other.protocol_version && self.entries().eq(other.entries())
     }
 }
 
 impl Eq for MessagePack {}
+
+impl core::fmt::Debug for MessagePack {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        struct Entries<'a>(&'a MessagePack);
+        impl core::fmt::Debug for Entries<'_> {
+            fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+                f.debug_list().entries(self.0.entries()).finish()
+            }
+        }
+        f.debug_struct("MessagePack")
+            .field("protocol_version", &self.protocol_version)
+            .field("entries", &Entries(self))
+            .finish()
+    }
+}
+
+/// What [`check_header`] found.
+struct Header {
+    protocol_version: ProtocolVersion,
+    /// Slots, 0–9.
+    count: usize,
+    /// Message bytes present, at most 25·`count`.
+    present: u8,
+}
+
+/// The pack header's rules (reference `decodeMessagePack`), and in strict
+/// mode `checkPackContent`'s count and length rules.
+#[inline(always)]
+fn check_header(bytes: &[u8], mode: PackMode) -> Result<Header, DecodeError> {
+    let header = match bytes {
+        [a, b, c, ..] => [*a, *b, *c],
+        _ => return Err(DecodeError::Length { expected: field::MESSAGES, actual: bytes.len() }),
+    };
+    if header[0] >> 4 != MESSAGE_TYPE {
+        return Err(DecodeError::WrongType { expected: MESSAGE_TYPE, actual: header[0] >> 4 });
+    }
+    let bad = |reason| DecodeError::BadPack { index: None, reason };
+    // Reference `decodeMessagePack`: "SingleMessageSize != ODID_MESSAGE_SIZE" fails.
+    let size = header[field::SINGLE_MESSAGE_SIZE];
+    if size as usize != MESSAGE_SIZE {
+        return Err(bad(PackError::MessageSize { size }));
+    }
+    let count = header[field::MSG_PACK_SIZE];
+    // checkPackContent: "MsgPackSize < 1 || MsgPackSize > ODID_PACK_MAX_MESSAGES" fails.
+    // A lenient receiver accepts an empty pack (seen in BLE 5 captures).
+    if count as usize > MAX_MESSAGES || (mode == PackMode::Strict && count == 0) {
+        return Err(bad(PackError::MessageCount { count }));
+    }
+    let count = count as usize;
+    let needed = field::MESSAGES + count * MESSAGE_SIZE;
+    if mode == PackMode::Strict && bytes.len() < needed {
+        return Err(bad(PackError::Truncated { needed, actual: bytes.len() }));
+    }
+    let present = (bytes.len() - field::MESSAGES).min(count * MESSAGE_SIZE) as u8;
+    Ok(Header { protocol_version: ProtocolVersion::from_wire(header[0]), count, present })
+}
+
+/// Per type nibble, the kind of a slot of that type unless the type is in
+/// [`CHECKED_TYPES`]: [`Kind::of`] without looking past byte 0 (a test holds
+/// the two equal). `None`: a nested pack.
+const KIND_OF_TYPE: [Option<Kind>; 16] = {
+    let mut kinds = [Some(Kind::Reserved); 16];
+    kinds[0x0] = Some(Kind::BasicId);
+    kinds[0x1] = Some(Kind::Location);
+    kinds[0x2] = Some(Kind::Authentication);
+    kinds[0x3] = Some(Kind::SelfId);
+    kinds[0x4] = Some(Kind::System);
+    kinds[0x5] = Some(Kind::OperatorId);
+    kinds[0xF] = None;
+    kinds
+};
+
+/// Types whose slots [`Kind::of`] must read further: Authentication (page
+/// 0's limits), Self-ID and 0xE (either may be the extension).
+const CHECKED_TYPES: u16 = 1 << 0x2 | 1 << 0x3 | 1 << 0xE;
+
+/// Types a strict pack refuses: reserved 0x6–0xE and a nested pack 0xF.
+const NON_STANDARD_TYPES: u16 = !0x3F;
+
+/// One message of type t in the per-type byte counters of [`classify`]
+/// (bytes 0–5; a non-standard type is caught by [`NON_STANDARD_TYPES`]).
+const COUNT_ONE: [u64; 16] = {
+    let mut one = [0u64; 16];
+    let mut t = 0;
+    while t < MAX_PER_TYPE.len() {
+        one[t] = 1 << (8 * t);
+        t += 1;
+    }
+    one
+};
+
+/// Added to the counters, sets bit 7 of type t's byte iff its count
+/// exceeds `MAX_PER_TYPE[t]` (counts are at most 9: no carry between bytes).
+const OVER_LIMIT: u64 = {
+    let mut add = 0u64;
+    let mut t = 0;
+    while t < MAX_PER_TYPE.len() {
+        add |= (0x7F - MAX_PER_TYPE[t] as u64) << (8 * t);
+        t += 1;
+    }
+    add
+};
+
+/// The kind of each slot of `messages` (each slot's own decoding rules; a
+/// slot that fails them is `None`), after checkPackContent's rules in
+/// strict mode. One pass: the strict rules are counted on the side and
+/// checked once, after it; only the types that need it are read past byte 0.
+#[inline(always)]
+fn classify(messages: &[Bytes], mode: PackMode, kinds: &mut [Option<Kind>; MAX_MESSAGES]) -> Result<(), DecodeError> {
+    let mut types = 0u16;
+    let mut counts = 0u64;
+    for (kind, message) in kinds.iter_mut().zip(messages) {
+        let t = usize::from(message[0] >> 4);
+        types |= 1 << t;
+        counts += COUNT_ONE[t];
+        *kind = if CHECKED_TYPES >> t & 1 == 0 { KIND_OF_TYPE[t] } else { Kind::of(message).ok() };
+    }
+    if mode == PackMode::Strict
+        && (types & NON_STANDARD_TYPES != 0 || (counts + OVER_LIMIT) & 0x8080_8080_8080_8080 != 0)
+    {
+        first_offence(messages)?;
+    }
+    Ok(())
+}
+
+/// checkPackContent's rules message by message, in order, so the first
+/// offending index is reported, as by the reference.
+#[cold]
+fn first_offence(messages: &[Bytes]) -> Result<(), DecodeError> {
+    let mut seen = [0u8; 6];
+    for (i, message) in messages.iter().enumerate() {
+        count_type(&mut seen, message[0] >> 4)
+            .map_err(|reason| DecodeError::BadPack { index: Some(i as u8), reason })?;
+    }
+    Ok(())
+}
 
 /// `checkPackContent` on the type nibbles of a pack's messages.
 fn check_content(types: &[u8]) -> Result<(), (Option<u8>, PackError)> {
@@ -326,6 +461,12 @@ mod tests {
     }
 
     #[test]
+    fn a_pack_is_its_slots_and_a_byte_per_slot() {
+        // Header (version, n, bytes present), nine kinds, nine 25-byte slots.
+        assert_eq!(core::mem::size_of::<MessagePack>(), 3 + MAX_MESSAGES + MAX_MESSAGES * MESSAGE_SIZE);
+    }
+
+    #[test]
     fn strict_rules() {
         let location: Message = Location::default().into();
         let reserved: Message = ReservedMessage::new(0xE, ProtocolVersion::default(), [0; 24]).unwrap().into();
@@ -346,7 +487,7 @@ mod tests {
             Err(DecodeError::BadPack { index: Some(1), reason: PackError::ReservedType { message_type: 0xE } })
         );
         let lenient = MessagePack::decode(bytes.as_bytes(), PackMode::Lenient).unwrap();
-        assert_eq!(lenient.messages().copied().collect::<std::vec::Vec<_>>(), [location, reserved]);
+        assert_eq!(lenient.messages().collect::<std::vec::Vec<_>>(), [location, reserved]);
     }
 
     #[test]
@@ -386,6 +527,33 @@ mod tests {
     }
 
     proptest! {
+        /// The table that spares `classify` a call per slot is `Kind::of`
+        /// for every type that is not looked at further.
+        #[test]
+        fn kind_table_is_kind_of(bytes in proptest::array::uniform25(any::<u8>())) {
+            let t = usize::from(bytes[0] >> 4);
+            if CHECKED_TYPES >> t & 1 == 0 {
+                prop_assert_eq!(KIND_OF_TYPE[t], Kind::of(&bytes).ok());
+            }
+        }
+
+        /// The counters `classify` checks once after its pass refuse exactly
+        /// the type sequences `checkPackContent` refuses, and the index and
+        /// reason reported are its own.
+        #[test]
+        fn counted_rules_are_check_content(types in proptest::collection::vec(0u8..16, 1..=9)) {
+            let messages: std::vec::Vec<Bytes> = types.iter().map(|t| {
+                let mut m = [0u8; MESSAGE_SIZE];
+                m[0] = t << 4 | 2;
+                m
+            }).collect();
+            let mut kinds = [None; MAX_MESSAGES];
+            let ours = classify(&messages, PackMode::Strict, &mut kinds);
+            let reference = check_content(&types).map_err(|(index, reason)| DecodeError::BadPack { index, reason });
+            prop_assert_eq!(ours, reference);
+            prop_assert!(classify(&messages, PackMode::Lenient, &mut kinds).is_ok());
+        }
+
         #[test]
         fn never_panics(bytes in proptest::collection::vec(any::<u8>(), 0..260), strict: bool) {
             let mode = if strict { PackMode::Strict } else { PackMode::Lenient };

@@ -49,12 +49,12 @@ fn compatible_carriage_passes_the_reference_rules() {
     // …and so do the reference decoder's.
     let strict = MessagePack::decode(bytes.as_bytes(), PackMode::Strict).expect("strict decoder rules");
     assert_eq!(strict.errors().count(), 0);
-    let decoded: Vec<Message> = strict.messages().copied().collect();
+    let decoded: Vec<Message> = strict.messages().collect();
     // Every standard message comes back unchanged, and the extension too.
     assert_eq!(decoded, messages);
     // A legacy decoder that knows nothing of the extension sees a Self-ID of
     // description type 201 whose text starts with "uN".
-    let raw = strict.entries()[4].bytes();
+    let raw = strict.entry(4).unwrap().bytes();
     let legacy = SelfId::decode(&raw).unwrap();
     assert_eq!(legacy.desc_type().code(), 201);
     assert_eq!(&legacy.desc()[..2], b"uN");
@@ -72,8 +72,8 @@ fn native_carriage_is_refused_by_strict_and_kept_by_lenient() {
         Err(DecodeError::BadPack { index: Some(4), reason: PackError::ReservedType { message_type: 0xE } })
     );
     let lenient = MessagePack::decode(bytes.as_bytes(), PackMode::Lenient).unwrap();
-    assert!(lenient.entries().iter().all(|e| matches!(e, PackEntry::Message(_))));
-    assert_eq!(lenient.messages().copied().collect::<Vec<_>>(), messages);
+    assert!(lenient.entries().all(|e| matches!(e, PackEntry::Message(_))));
+    assert_eq!(lenient.messages().collect::<Vec<_>>(), messages);
 }
 
 #[test]

@@ -606,18 +606,18 @@ proptest! {
         };
         prop_assert_eq!(pack.protocol_version.code(), model.protocol_version);
         prop_assert_eq!(pack.len(), model.msg_pack_size as usize);
-        for (i, (entry, slot)) in pack.entries().iter().zip(&model.messages).enumerate() {
+        for (i, (entry, slot)) in pack.entries().zip(&model.messages).enumerate() {
             let present = bytes.len().saturating_sub(3 + 25 * i);
             match (entry, Wire::read(slot)) {
-                (PackEntry::Message(m), Ok(w)) if present >= 25 => prop_assert_eq!(fields_of(m), w.fields()),
+                (PackEntry::Message(m), Ok(w)) if present >= 25 => prop_assert_eq!(fields_of(&m), w.fields()),
                 (PackEntry::Undecodable { bytes: kept, .. }, Err(_)) if present >= 25 => {
-                    prop_assert_eq!(kept, slot);
+                    prop_assert_eq!(&kept, slot);
                     let error = entry.error().expect("an undecodable entry has an error");
                     let expected = matches!(error, DecodeError::OutOfRange { .. } | DecodeError::UnknownType { .. });
                     prop_assert!(expected, "slot {}: {:?}", i, error);
                 }
                 (PackEntry::Undecodable { bytes: kept, .. }, _) if present < 25 => {
-                    prop_assert_eq!(kept, slot);
+                    prop_assert_eq!(&kept, slot);
                     prop_assert_eq!(entry.error(), Some(DecodeError::Length { expected: 25, actual: present }));
                 }
                 (entry, w) => prop_assert!(false, "slot {}: codec {:?} vs model {:?}", i, entry, w),

@@ -197,7 +197,7 @@ fn uas_data(pack: &MessagePack) -> Value {
         "SystemValid": 0, "System": null, "OperatorIDValid": 0, "OperatorID": null,
     });
     for m in pack.messages() {
-        let fields = c_fields(m);
+        let fields = c_fields(&m);
         match m {
             Message::BasicId(b) => {
                 // A Basic ID goes to the first slot whose stored IDType is NONE or its own.

@@ -33,7 +33,7 @@ fuzz_target!(|data: &[u8]| {
         // Self-ID marked as the extension whose body breaks a rule may fail on
         // their own: both are reported in their entry, the pack is accepted.
         for (index, error) in pack.errors() {
-            let bytes = pack.entries()[index].bytes();
+            let bytes = pack.entry(index).unwrap().bytes();
             match error {
                 DecodeError::OutOfRange { .. } => assert_eq!(bytes[0] >> 4, 0x2, "{index}: {error:?}"),
                 DecodeError::BadExtension { .. } => assert!(Extension::is_marked(&bytes), "{index}: {error:?}"),
