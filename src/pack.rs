@@ -157,17 +157,16 @@ impl MessagePack {
     /// BLE 5 frames, is ignored).
     #[inline]
     pub fn decode(bytes: &[u8], mode: PackMode) -> Result<Self, DecodeError> {
-        // Written out rather than `Self::EMPTY`: a `memset`, where the
-        // constant would be copied from read-only data.
-        let mut pack = Self {
-            protocol_version: ProtocolVersion::F3411_22,
-            len: 0,
-            present: 0,
-            kinds: [None; MAX_MESSAGES],
-            slots: [[0; MESSAGE_SIZE]; MAX_MESSAGES],
-        };
-        pack.decode_into(bytes, mode)?;
-        Ok(pack)
+        let mut kinds = [None; MAX_MESSAGES];
+        let mut slots = [[0; MESSAGE_SIZE]; MAX_MESSAGES];
+        let header = decode_slots(bytes, mode, &mut kinds, &mut slots)?;
+        Ok(Self {
+            protocol_version: header.protocol_version,
+            len: header.count as u8,
+            present: header.present,
+            kinds,
+            slots,
+        })
     }
 
     /// A pack of no messages, the starting point of [`MessagePack::decode_into`].
@@ -184,17 +183,7 @@ impl MessagePack {
     /// it holds no message (`len() == 0`).
     pub fn decode_into(&mut self, bytes: &[u8], mode: PackMode) -> Result<(), DecodeError> {
         self.len = 0;
-        let header = check_header(bytes, mode)?;
-        // The whole slots the bytes hold, and (lenient only) the one cut short.
-        let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
-        let whole = &whole[..whole.len().min(header.count)];
-        classify(whole, mode, &mut self.kinds)?;
-        self.slots[..whole.len()].copy_from_slice(whole);
-        if whole.len() < header.count {
-            self.kinds[whole.len()..header.count].fill(None);
-            self.slots[whole.len()..header.count].fill([0; MESSAGE_SIZE]);
-            self.slots[whole.len()][..rest.len()].copy_from_slice(rest);
-        }
+        let header = decode_slots(bytes, mode, &mut self.kinds, &mut self.slots)?;
         self.protocol_version = header.protocol_version;
         self.len = header.count as u8;
         self.present = header.present;
@@ -321,6 +310,30 @@ fn check_header(bytes: &[u8], mode: PackMode) -> Result<Header, DecodeError> {
     }
     let present = (bytes.len() - field::MESSAGES).min(count * MESSAGE_SIZE) as u8;
     Ok(Header { protocol_version: ProtocolVersion::from_wire(header[0]), count, present })
+}
+
+/// The header's rules, then each slot's kind and bytes: the decoder of
+/// [`MessagePack::decode`] and [`MessagePack::decode_into`], each of which
+/// gets its own copy, writing where its result lives.
+#[inline(always)]
+fn decode_slots(
+    bytes: &[u8],
+    mode: PackMode,
+    kinds: &mut [Option<Kind>; MAX_MESSAGES],
+    slots: &mut [Bytes; MAX_MESSAGES],
+) -> Result<Header, DecodeError> {
+    let header = check_header(bytes, mode)?;
+    // The whole slots the bytes hold, and (lenient only) the one cut short.
+    let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
+    let whole = &whole[..whole.len().min(header.count)];
+    classify(whole, mode, kinds)?;
+    slots[..whole.len()].copy_from_slice(whole);
+    if whole.len() < header.count {
+        kinds[whole.len()..header.count].fill(None);
+        slots[whole.len()..header.count].fill([0; MESSAGE_SIZE]);
+        slots[whole.len()][..rest.len()].copy_from_slice(rest);
+    }
+    Ok(header)
 }
 
 /// Per type nibble, the kind of a slot of that type unless the type is in
