@@ -501,24 +501,26 @@ impl Aircraft {
     /// when it is new to this aircraft.
     ///
     /// It takes the aircraft's parts, not the aircraft, so that the caller
-    /// can hold its transmitter at the same time.
+    /// can hold its transmitter at the same time. The message is written
+    /// once, into its latest slot, and copied from there as a whole (a
+    /// Basic ID also goes to its ID slot).
     fn file(
         latest: &mut [Option<Received>; SLOTS],
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
+        slot: usize,
         received: Received,
     ) -> Option<UasKey> {
-        let slot = slot_of(&received.message);
-        let mut new_key = None;
+        let entry = latest.get_mut(slot)?;
+        let received = entry.insert(received);
         match &received.message {
-            Message::BasicId(basic_id) => new_key = Self::file_basic_id(basic_ids, basic_id, received),
-            Message::Authentication(auth) => Self::file_auth_page(auth_pages, auth, received.time),
-            _ => {}
+            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, *received),
+            Message::Authentication(auth) => {
+                Self::file_auth_page(auth_pages, auth, received.time);
+                None
+            }
+            _ => None,
         }
-        if let Some(latest) = latest.get_mut(slot) {
-            *latest = Some(received);
-        }
-        new_key
     }
 
     fn file_basic_id(
@@ -536,11 +538,23 @@ impl Aircraft {
                     usize::from(times[1] < times[0])
                 },
             );
-        let previous = basic_ids.get_mut(index)?.replace(received);
+        let entry = basic_ids.get_mut(index)?;
+        let previous_key = match entry {
+            // The same ID type and UAS ID as the one it replaces (an aircraft
+            // repeating its ID, the usual case): nothing new, and no key to
+            // build and compare.
+            Some(Received { message: Message::BasicId(b), .. })
+                if b.id_type().code() == id_type && b.uas_id() == basic_id.uas_id() =>
+            {
+                *entry = Some(received);
+                return None;
+            }
+            Some(Received { message: Message::BasicId(b), .. }) => UasKey::of(b),
+            _ => None,
+        };
+        *entry = Some(received);
         let key = UasKey::of(basic_id)?;
-        let known =
-            matches!(previous, Some(Received { message: Message::BasicId(b), .. }) if UasKey::of(&b) == Some(key));
-        (!known).then_some(key)
+        (previous_key != Some(key)).then_some(key)
     }
 
     fn file_auth_page(auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES], auth: &Authentication, time: f64) {
@@ -637,7 +651,8 @@ fn transmitter_key(transport: Transport, address: [u8; 6]) -> u64 {
         Transport::WifiBeacon => 2,
         Transport::WifiNan => 3,
     };
-    u64::from_be_bytes([0, index, a, b, c, d, e, f])
+    // Two loads (4 + 2 address bytes), the index on top.
+    u64::from(u32::from_le_bytes([a, b, c, d])) | u64::from(u16::from_le_bytes([e, f])) << 32 | u64::from(index) << 48
 }
 
 /// The other transport of the same radio.
@@ -857,7 +872,8 @@ impl Tracker {
                 continue;
             };
             decoded = true;
-            let Some(stream) = transmitter.streams.get_mut(slot_of(&message)) else {
+            let slot = slot_of(&message);
+            let Some(stream) = transmitter.streams.get_mut(slot) else {
                 continue;
             };
             if !stream.push(time, frame.counter, bytes, window) {
@@ -866,7 +882,7 @@ impl Tracker {
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if Aircraft::file(latest, basic_ids, auth_pages, received).is_some() {
+            if Aircraft::file(latest, basic_ids, auth_pages, slot, received).is_some() {
                 new_keys |= 1 << position;
             }
             messages += 1;
@@ -877,22 +893,29 @@ impl Tracker {
         self.stats.messages += u64::from(messages);
         self.stats.duplicates += u64::from(duplicates);
         self.stats.undecodable += u64::from(undecodable);
-        let mut id = id;
-        if new_keys != 0 {
-            for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
-                if new_keys & (1 << position) == 0 {
-                    continue;
-                }
-                let key = match chunk.try_into().map(Message::decode) {
-                    Ok(Ok(Message::BasicId(basic_id))) => UasKey::of(&basic_id),
-                    _ => None,
-                };
-                if let Some(key) = key {
-                    id = self.claim(key, id);
-                }
+        let id = if new_keys != 0 { self.claim_new_keys(all, new_keys, id) } else { id };
+        FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
+    }
+
+    /// Claims the UAS IDs of the messages of `all` marked in `new_keys`
+    /// (bit i: message i); returns the surviving aircraft. Kept out of line:
+    /// it is rare, and a merge moves whole aircraft around.
+    #[cold]
+    #[inline(never)]
+    fn claim_new_keys(&mut self, all: &[u8], new_keys: u16, mut id: AircraftId) -> AircraftId {
+        for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
+            if new_keys & (1 << position) == 0 {
+                continue;
+            }
+            let key = match chunk.try_into().map(Message::decode) {
+                Ok(Ok(Message::BasicId(basic_id))) => UasKey::of(&basic_id),
+                _ => None,
+            };
+            if let Some(key) = key {
+                id = self.claim(key, id);
             }
         }
-        FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
+        id
     }
 
     /// The aircraft index and transmitter index for `(transport, address)`,
