@@ -258,16 +258,22 @@ pub(crate) fn check_pack_for_build(pack: &[u8]) -> Result<(), TransportError> {
     Ok(())
 }
 
-/// Tables for a reflected CRC of width ≤ 32 computed eight bytes at a time
-/// ("slicing-by-8"): `table[0]` is the usual byte table (eight bit steps of
+/// Bytes a reflected CRC takes per round with [`slicing_tables`].
+pub(crate) const SLICES: usize = 16;
+
+/// The tables of [`slicing_tables`]: one per byte position of a round.
+pub(crate) type SlicingTables = [[u32; 256]; SLICES];
+
+/// Tables for a reflected CRC of width ≤ 32 computed sixteen bytes at a time
+/// ("slicing-by-16"): `table[0]` is the usual byte table (eight bit steps of
 /// the register, which shifts right with the bit-reversed polynomial) and
 /// `table[k][i]` is `table[k - 1][i]` followed by one more zero byte. The
-/// update is linear, so eight bytes are eight lookups XORed together. The
-/// BLE CRC-24 and the 802.11 FCS use it; each table is 8 KiB of constants.
+/// update is linear, so sixteen bytes are sixteen lookups XORed together. The
+/// BLE CRC-24 and the 802.11 FCS use it; each table set is 16 KiB of constants.
 // Indexing in a const fn: an index out of bounds stops the build, it cannot panic at run time.
 #[allow(clippy::indexing_slicing)]
-pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> [[u32; 256]; 8] {
-    let mut tables = [[0u32; 256]; 8];
+pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> SlicingTables {
+    let mut tables = [[0u32; 256]; SLICES];
     let mut i = 0;
     while i < 256 {
         let mut register = i as u32;
@@ -280,7 +286,7 @@ pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> [[u32; 256]; 8] 
         i += 1;
     }
     let mut k = 1;
-    while k < 8 {
+    while k < SLICES {
         let mut i = 0;
         while i < 256 {
             let previous = tables[k - 1][i];
@@ -292,28 +298,51 @@ pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> [[u32; 256]; 8] 
     tables
 }
 
-/// Runs a reflected CRC register over `bytes` with [`slicing_tables`].
+/// Runs a reflected CRC register over `bytes` with [`slicing_tables`]:
+/// sixteen bytes per round, then one round of eight and one of four for
+/// what is left, then byte by byte (at most three).
 #[inline]
-pub(crate) fn reflected_crc(tables: &[[u32; 256]; 8], mut register: u32, bytes: &[u8]) -> u32 {
+pub(crate) fn reflected_crc(tables: &SlicingTables, mut register: u32, bytes: &[u8]) -> u32 {
     let look =
         |table: usize, index: u32| tables.get(table).and_then(|t| t.get((index & 0xFF) as usize)).copied().unwrap_or(0);
-    let mut chunks = bytes.chunks_exact(8);
+    // The register XORed into the first four bytes of a round; after it,
+    // byte j of a round of n bytes goes through table n - 1 - j.
+    let first_four = |register: u32, a: u8, b: u8, c: u8, d: u8, last: usize| {
+        let one = register ^ u32::from_le_bytes([a, b, c, d]);
+        look(last, one) ^ look(last - 1, one >> 8) ^ look(last - 2, one >> 16) ^ look(last - 3, one >> 24)
+    };
+    let mut chunks = bytes.chunks_exact(SLICES);
     for chunk in &mut chunks {
-        let (low, high) = match *chunk {
-            [a, b, c, d, e, f, g, h] => (u32::from_le_bytes([a, b, c, d]), u32::from_le_bytes([e, f, g, h])),
-            _ => (0, 0),
-        };
-        let one = register ^ low;
-        register = look(7, one)
-            ^ look(6, one >> 8)
-            ^ look(5, one >> 16)
-            ^ look(4, one >> 24)
-            ^ look(3, high)
-            ^ look(2, high >> 8)
-            ^ look(1, high >> 16)
-            ^ look(0, high >> 24);
+        if let [a, b, c, d, e, f, g, h, i, j, k, l, m, n, o, p] = *chunk {
+            register = first_four(register, a, b, c, d, 15)
+                ^ look(11, e.into())
+                ^ look(10, f.into())
+                ^ look(9, g.into())
+                ^ look(8, h.into())
+                ^ look(7, i.into())
+                ^ look(6, j.into())
+                ^ look(5, k.into())
+                ^ look(4, l.into())
+                ^ look(3, m.into())
+                ^ look(2, n.into())
+                ^ look(1, o.into())
+                ^ look(0, p.into());
+        }
     }
-    for &byte in chunks.remainder() {
+    let mut rest = chunks.remainder();
+    if let [a, b, c, d, e, f, g, h, tail @ ..] = rest {
+        register = first_four(register, *a, *b, *c, *d, 7)
+            ^ look(3, (*e).into())
+            ^ look(2, (*f).into())
+            ^ look(1, (*g).into())
+            ^ look(0, (*h).into());
+        rest = tail;
+    }
+    if let [a, b, c, d, tail @ ..] = rest {
+        register = first_four(register, *a, *b, *c, *d, 3);
+        rest = tail;
+    }
+    for &byte in rest {
         register = (register >> 8) ^ look(0, register ^ u32::from(byte));
     }
     register

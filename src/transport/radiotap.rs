@@ -167,7 +167,7 @@ pub fn parse(frame: &[u8]) -> Result<(RadiotapInfo, &[u8]), TransportError> {
 /// The 802.11 FCS: CRC-32 (IEEE 802.3 polynomial, reflected 0xEDB88320,
 /// preset and final XOR 0xFFFFFFFF), sent least significant byte first.
 pub fn fcs32(bytes: &[u8]) -> u32 {
-    // Eight bytes per round with slicing-by-8 tables (tests check it against
+    // Sixteen bytes per round with slicing-by-16 tables (tests check it against
     // the bit-serial form).
     !super::reflected_crc(&FCS32_TABLES, u32::MAX, bytes)
 }
@@ -175,8 +175,8 @@ pub fn fcs32(bytes: &[u8]) -> u32 {
 /// The reflected CRC-32 polynomial of IEEE 802.3 / 802.11.
 const FCS32_POLYNOMIAL: u32 = 0xEDB8_8320;
 
-/// Slicing-by-8 tables of the CRC-32.
-static FCS32_TABLES: [[u32; 256]; 8] = super::slicing_tables(FCS32_POLYNOMIAL);
+/// Slicing-by-16 tables of the CRC-32.
+static FCS32_TABLES: super::SlicingTables = super::slicing_tables(FCS32_POLYNOMIAL);
 
 /// Writes a minimal radiotap header (present = Flags only) in front of an
 /// 802.11 frame, appending the FCS when `with_fcs`. Test and simulation aid.
@@ -249,24 +249,26 @@ mod tests {
         assert_eq!(rest, &body[..]);
     }
 
+    /// The CRC-32 one bit at a time, as IEEE 802.3 defines it (reflected).
+    fn fcs32_bit_serial(bytes: &[u8]) -> u32 {
+        let mut crc = u32::MAX;
+        for &byte in bytes {
+            crc ^= u32::from(byte);
+            for _ in 0..8 {
+                crc = if crc & 1 != 0 { (crc >> 1) ^ 0xEDB8_8320 } else { crc >> 1 };
+            }
+        }
+        !crc
+    }
+
     #[test]
     fn fcs_of_a_known_string() {
         // CRC-32 check value of "123456789".
         assert_eq!(fcs32(b"123456789"), 0xCBF4_3926);
         // Against the bit-serial form.
-        let bit_serial = |bytes: &[u8]| {
-            let mut crc = u32::MAX;
-            for &byte in bytes {
-                crc ^= u32::from(byte);
-                for _ in 0..8 {
-                    crc = if crc & 1 != 0 { (crc >> 1) ^ 0xEDB8_8320 } else { crc >> 1 };
-                }
-            }
-            !crc
-        };
         let data: Vec<u8> = (0..=255u8).chain((0..=255u8).rev()).collect();
         for len in [0, 1, 2, 7, 64, 300, 512] {
-            assert_eq!(fcs32(&data[..len]), bit_serial(&data[..len]), "{len} bytes");
+            assert_eq!(fcs32(&data[..len]), fcs32_bit_serial(&data[..len]), "{len} bytes");
         }
     }
 
@@ -290,6 +292,12 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn fcs_equals_the_bit_serial_form(data in proptest::collection::vec(any::<u8>(), 0..300)) {
+            // Every length up to 300: each mix of 16-, 8- and 4-byte rounds and single bytes.
+            prop_assert_eq!(fcs32(&data), fcs32_bit_serial(&data));
+        }
+
         #[test]
         fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
             let _ = parse(&bytes);
