@@ -162,10 +162,6 @@ pub struct Received {
 struct Stream {
     times: [f64; WINDOW],
     counters: [u8; WINDOW],
-    /// Receptions in the ring (≤ WINDOW).
-    len: usize,
-    /// Where the next one goes.
-    head: usize,
     last_bytes: [u8; MESSAGE_SIZE],
     last_counter: u8,
     last_time: f64,
@@ -177,8 +173,6 @@ impl Stream {
     const EMPTY: Stream = Stream {
         times: [0.0; WINDOW],
         counters: [0; WINDOW],
-        len: 0,
-        head: 0,
         last_bytes: [0; MESSAGE_SIZE],
         last_counter: 0,
         last_time: 0.0,
@@ -196,12 +190,11 @@ impl Stream {
             self.duplicates += 1;
             return false;
         }
-        if let (Some(t), Some(c)) = (self.times.get_mut(self.head), self.counters.get_mut(self.head)) {
+        let head = self.head();
+        if let (Some(t), Some(c)) = (self.times.get_mut(head), self.counters.get_mut(head)) {
             *t = time;
             *c = counter;
         }
-        self.head = (self.head + 1) % WINDOW;
-        self.len = (self.len + 1).min(WINDOW);
         self.last_bytes = *bytes;
         self.last_counter = counter;
         self.last_time = time;
@@ -209,9 +202,20 @@ impl Stream {
         true
     }
 
+    /// Where the next reception goes in the ring: every reception that is
+    /// not a duplicate takes the next place, so it is `receptions` mod WINDOW.
+    fn head(&self) -> usize {
+        (self.receptions % WINDOW as u64) as usize
+    }
+
+    /// Receptions in the ring (≤ WINDOW).
+    fn len(&self) -> usize {
+        self.receptions.min(WINDOW as u64) as usize
+    }
+
     /// The i-th kept reception, oldest first.
     fn at(&self, i: usize) -> (f64, u8) {
-        let index = (self.head + WINDOW - self.len + i) % WINDOW;
+        let index = (self.head() + WINDOW - self.len() + i) % WINDOW;
         (self.times.get(index).copied().unwrap_or(0.0), self.counters.get(index).copied().unwrap_or(0))
     }
 
@@ -219,7 +223,7 @@ impl Stream {
     fn interval(&self, per_type_counter: bool) -> Option<f64> {
         let mut values = [0f64; WINDOW];
         let mut n = 0;
-        for i in 1..self.len {
+        for i in 1..self.len() {
             let ((t0, c0), (t1, c1)) = (self.at(i - 1), self.at(i));
             let gap = t1 - t0;
             if !(gap > 0.0 && gap.is_finite()) {
