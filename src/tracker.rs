@@ -112,6 +112,9 @@ const EXTENSION_SLOT: usize = 16;
 const SELF_ID_SLOT: usize = 3;
 const BASIC_ID_SLOTS: usize = 2;
 const AUTH_PAGES: usize = crate::auth::MAX_PAGES as usize;
+/// Where a Basic ID's UAS ID sits in its wire image.
+const UAS_ID: core::ops::Range<usize> =
+    crate::basic_id::field::UAS_ID.byte..crate::basic_id::field::UAS_ID.byte + crate::basic_id::field::UAS_ID.len();
 
 fn slot_of(message: &Message) -> usize {
     match message {
@@ -513,12 +516,13 @@ impl Aircraft {
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
         slot: usize,
+        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
         let entry = latest.get_mut(slot)?;
         let received = entry.insert(received);
         match &received.message {
-            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, *received),
+            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, bytes, *received),
             Message::Authentication(auth) => {
                 Self::file_auth_page(auth_pages, auth, received.time);
                 None
@@ -527,9 +531,11 @@ impl Aircraft {
         }
     }
 
+    /// `bytes` are `basic_id`'s wire image as received.
     fn file_basic_id(
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         basic_id: &BasicId,
+        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
         let id_type = basic_id.id_type().code();
@@ -548,7 +554,7 @@ impl Aircraft {
             // repeating its ID, the usual case): nothing new, and no key to
             // build and compare.
             Some(Received { message: Message::BasicId(b), .. })
-                if b.id_type().code() == id_type && b.uas_id() == basic_id.uas_id() =>
+                if b.id_type().code() == id_type && b.as_bytes().get(UAS_ID) == bytes.get(UAS_ID) =>
             {
                 *entry = Some(received);
                 return None;
@@ -643,6 +649,14 @@ impl UasKey {
     fn of(basic_id: &BasicId) -> Option<Self> {
         let id_type = basic_id.id_type().code();
         (id_type != 0 && basic_id.uas_id().0 != [0; 20]).then_some(UasKey(id_type, basic_id.uas_id().0))
+    }
+}
+
+/// `*seen = seen.max(time)`, as one compare in the usual case: like
+/// `f64::max`, a NaN loses to a number.
+fn raise(seen: &mut f64, time: f64) {
+    if time > *seen || seen.is_nan() {
+        *seen = time;
     }
 }
 
@@ -861,7 +875,7 @@ impl Tracker {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
         let id = aircraft.id;
-        aircraft.last_seen = aircraft.last_seen.max(time);
+        raise(&mut aircraft.last_seen, time);
         let Aircraft { transmitters, latest, basic_ids, auth_pages, .. } = aircraft;
         let Some(transmitter) = transmitters.get_mut(tx) else {
             return FrameOutcome::Ignored(Ignored::BadPayload);
@@ -886,13 +900,13 @@ impl Tracker {
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if Aircraft::file(latest, basic_ids, auth_pages, slot, received).is_some() {
+            if Aircraft::file(latest, basic_ids, auth_pages, slot, bytes, received).is_some() {
                 new_keys |= 1 << position;
             }
             messages += 1;
         }
         if decoded {
-            transmitter.last_seen = transmitter.last_seen.max(time);
+            raise(&mut transmitter.last_seen, time);
         }
         self.stats.messages += u64::from(messages);
         self.stats.duplicates += u64::from(duplicates);
