@@ -112,6 +112,43 @@ mod nordic_field {
 /// Strips the nRF Sniffer header (protocol versions 1, 2, 3).
 pub fn nordic(frame: &[u8]) -> Result<BleCapture<'_>, TransportError> {
     use nordic_field::*;
+    // Protocol v2/v3 with a header that fits, in straight-line code (the
+    // receive path's case); anything else is read field by field below,
+    // which gives the same capture or says what is wrong.
+    if let [_board, length_low, length_high, version @ (2 | 3), _, _, packet_id, rest @ ..] = frame
+        && (*packet_id == PACKET_ID_EVENT_PACKET || (*version == 3 && *packet_id == PACKET_ID_EVENT_PACKET_ADV_PDU))
+        && let Some(payload) = rest.get(..usize::from(u16::from_le_bytes([*length_low, *length_high])))
+        && let [event_len, flags, channel, rssi_negated, ..] = *payload
+        && usize::from(event_len) >= EVENT_HEADER_MIN_SIZE
+        && let Some(link_layer) = payload.get(usize::from(event_len)..)
+        && let Some(phy) = nordic_phy(flags)
+    {
+        return Ok(BleCapture {
+            link_layer,
+            crc_ok: Some(flags & FLAG_CRC_OK != 0),
+            phy: Some(phy),
+            channel: Some(channel),
+            rssi_dbm: Some(i8::try_from(-i16::from(rssi_negated)).unwrap_or(i8::MIN)),
+            dewhitened: true,
+        });
+    }
+    nordic_field_by_field(frame)
+}
+
+/// The PHY of the nRF Sniffer flags byte; None for a reserved value.
+const fn nordic_phy(flags: u8) -> Option<BlePhy> {
+    use nordic_field::*;
+    match (flags >> PHY_SHIFT) & PHY_MASK {
+        0 => Some(BlePhy::Le1M),
+        1 => Some(BlePhy::Le2M),
+        2 => Some(BlePhy::Coded),
+        _ => None,
+    }
+}
+
+/// [`nordic`], one checked field at a time.
+fn nordic_field_by_field(frame: &[u8]) -> Result<BleCapture<'_>, TransportError> {
+    use nordic_field::*;
     let mut reader = Reader::new(frame);
     let _board = reader.u8("nRF Sniffer board ID")?;
     let [length_low, length_high] = reader.array::<2>("nRF Sniffer lengths")?;
@@ -148,13 +185,9 @@ pub fn nordic(frame: &[u8]) -> Result<BleCapture<'_>, TransportError> {
     let rssi_negated = event.u8("nRF Sniffer RSSI")?;
     // The rest of the event header (event counter, time) up to its length.
     let _rest_of_event_header = event.take(event_len - 4, "nRF Sniffer event header")?;
-    let phy = match (flags >> PHY_SHIFT) & PHY_MASK {
-        0 => BlePhy::Le1M,
-        1 => BlePhy::Le2M,
-        2 => BlePhy::Coded,
-        reserved => {
-            return Err(TransportError::UnsupportedValue { field: "nRF Sniffer PHY", value: u32::from(reserved) });
-        }
+    let Some(phy) = nordic_phy(flags) else {
+        let reserved = (flags >> PHY_SHIFT) & PHY_MASK;
+        return Err(TransportError::UnsupportedValue { field: "nRF Sniffer PHY", value: u32::from(reserved) });
     };
     Ok(BleCapture {
         link_layer: event.rest(),
@@ -224,9 +257,13 @@ pub fn parse_remote_id(link_type: LinkType, frame: &[u8]) -> Result<Option<Remot
         LinkType::Ieee80211 => return wifi::parse_remote_id(frame),
         LinkType::Ieee80211Radiotap => {
             let (info, ieee80211) = radiotap::parse(frame)?;
-            return Ok(
-                wifi::parse_remote_id(ieee80211)?.map(|remote_id| RemoteIdFrame { crc_ok: info.fcs_ok, ..remote_id })
-            );
+            // The result is amended where it lies rather than rebuilt field
+            // by field, so it can be written straight into the caller's.
+            let mut result = wifi::parse_remote_id(ieee80211);
+            if let Ok(Some(remote_id)) = &mut result {
+                remote_id.crc_ok = info.fcs_ok;
+            }
+            return result;
         }
         LinkType::BluetoothLeLl => le_ll(frame)?,
         LinkType::BluetoothLeLlWithPhdr => le_ll_phdr(frame)?,
@@ -236,11 +273,12 @@ pub fn parse_remote_id(link_type: LinkType, frame: &[u8]) -> Result<Option<Remot
         return Err(TransportError::UnsupportedValue { field: "LE_LL_WITH_PHDR de-whitened flag", value: 0 });
     }
     let layout_phy = capture.phy.unwrap_or(BlePhy::Le1M);
-    Ok(ble::parse_link_layer(capture.link_layer, layout_phy)?.map(|remote_id| RemoteIdFrame {
-        phy: capture.phy,
-        crc_ok: remote_id.crc_ok.or(capture.crc_ok),
-        ..remote_id
-    }))
+    let mut result = ble::parse_link_layer(capture.link_layer, layout_phy);
+    if let Ok(Some(remote_id)) = &mut result {
+        remote_id.phy = capture.phy;
+        remote_id.crc_ok = remote_id.crc_ok.or(capture.crc_ok);
+    }
+    result
 }
 
 #[cfg(test)]
@@ -385,6 +423,23 @@ mod tests {
             frame[1..3].copy_from_slice(&payload_len.to_le_bytes());
             frame.extend_from_slice(&bytes);
             let _ = parse_remote_id(LinkType::NordicBle, &frame);
+        }
+
+        #[test]
+        fn straight_line_nordic_agrees(bytes in proptest::collection::vec(any::<u8>(), 0..80), index in 0usize..63, value in any::<u8>()) {
+            // The fast path gives what the field-by-field reader gives, errors
+            // included: on random bytes, on the synthetic frame cut anywhere,
+            // and with one byte of it changed.
+            prop_assert_eq!(nordic(&bytes), nordic_field_by_field(&bytes));
+            let frame = hex(SYNTHETIC);
+            for cut in 0..=frame.len() {
+                prop_assert_eq!(nordic(&frame[..cut]), nordic_field_by_field(&frame[..cut]));
+            }
+            for i in [0, 1, 2, 3, 6, 7, 8, 10, index] {
+                let mut mutated = frame.clone();
+                mutated[i] = value;
+                prop_assert_eq!(nordic(&mutated), nordic_field_by_field(&mutated));
+            }
         }
 
         #[test]
