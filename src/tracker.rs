@@ -880,16 +880,12 @@ impl Tracker {
         let Some(transmitter) = transmitters.get_mut(tx) else {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
-        let mut decoded = false;
-        for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
-            let Ok(bytes) = <&[u8; MESSAGE_SIZE]>::try_from(chunk) else {
-                continue;
-            };
+        let (all_messages, _) = all.as_chunks::<MESSAGE_SIZE>();
+        for (position, bytes) in all_messages.iter().enumerate() {
             let Ok(message) = Message::decode(bytes) else {
                 undecodable += 1;
                 continue;
             };
-            decoded = true;
             let slot = slot_of(&message);
             let Some(stream) = transmitter.streams.get_mut(slot) else {
                 continue;
@@ -905,7 +901,8 @@ impl Tracker {
             }
             messages += 1;
         }
-        if decoded {
+        // Every message that is not undecodable decoded.
+        if usize::from(undecodable) < all_messages.len() {
             raise(&mut transmitter.last_seen, time);
         }
         self.stats.messages += u64::from(messages);
