@@ -75,6 +75,9 @@ pub struct RadiotapInfo {
 
 /// Parses the radiotap header and returns it with the 802.11 frame behind it
 /// (without the FCS when the Flags field says one is there).
+// Inlined into `sniffer::parse_remote_id`, which keeps only the FCS verdict
+// and the 802.11 frame: the other fields are then never stored.
+#[inline]
 pub fn parse(frame: &[u8]) -> Result<(RadiotapInfo, &[u8]), TransportError> {
     let mut reader = Reader::new(frame);
     let version = reader.u8("radiotap version")?;

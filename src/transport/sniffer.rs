@@ -110,6 +110,9 @@ mod nordic_field {
 }
 
 /// Strips the nRF Sniffer header (protocol versions 1, 2, 3).
+// Inlined into `parse_remote_id`, which keeps only the packet, the PHY and
+// the CRC flag: channel and RSSI are then never stored.
+#[inline]
 pub fn nordic(frame: &[u8]) -> Result<BleCapture<'_>, TransportError> {
     use nordic_field::*;
     // Protocol v2/v3 with a header that fits, in straight-line code (the
