@@ -209,7 +209,7 @@ pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
 
 /// [`parse_80211`], keeping only Remote ID.
 pub fn parse_remote_id(frame: &[u8]) -> Result<Option<RemoteIdFrame<'_>>, TransportError> {
-    Ok(parse_80211(frame)?.remote_id())
+    parse_80211(frame).map(WifiFrame::remote_id)
 }
 
 fn address_at(header: &[u8], range: core::ops::Range<usize>) -> Result<[u8; 6], TransportError> {
