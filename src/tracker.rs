@@ -112,6 +112,9 @@ const EXTENSION_SLOT: usize = 16;
 const SELF_ID_SLOT: usize = 3;
 const BASIC_ID_SLOTS: usize = 2;
 const AUTH_PAGES: usize = crate::auth::MAX_PAGES as usize;
+/// Where a Basic ID's UAS ID sits in its wire image.
+const UAS_ID: core::ops::Range<usize> =
+    crate::basic_id::field::UAS_ID.byte..crate::basic_id::field::UAS_ID.byte + crate::basic_id::field::UAS_ID.len();
 
 fn slot_of(message: &Message) -> usize {
     match message {
@@ -162,10 +165,6 @@ pub struct Received {
 struct Stream {
     times: [f64; WINDOW],
     counters: [u8; WINDOW],
-    /// Receptions in the ring (≤ WINDOW).
-    len: usize,
-    /// Where the next one goes.
-    head: usize,
     last_bytes: [u8; MESSAGE_SIZE],
     last_counter: u8,
     last_time: f64,
@@ -177,8 +176,6 @@ impl Stream {
     const EMPTY: Stream = Stream {
         times: [0.0; WINDOW],
         counters: [0; WINDOW],
-        len: 0,
-        head: 0,
         last_bytes: [0; MESSAGE_SIZE],
         last_counter: 0,
         last_time: 0.0,
@@ -196,12 +193,11 @@ impl Stream {
             self.duplicates += 1;
             return false;
         }
-        if let (Some(t), Some(c)) = (self.times.get_mut(self.head), self.counters.get_mut(self.head)) {
+        let head = self.head();
+        if let (Some(t), Some(c)) = (self.times.get_mut(head), self.counters.get_mut(head)) {
             *t = time;
             *c = counter;
         }
-        self.head = (self.head + 1) % WINDOW;
-        self.len = (self.len + 1).min(WINDOW);
         self.last_bytes = *bytes;
         self.last_counter = counter;
         self.last_time = time;
@@ -209,9 +205,20 @@ impl Stream {
         true
     }
 
+    /// Where the next reception goes in the ring: every reception that is
+    /// not a duplicate takes the next place, so it is `receptions` mod WINDOW.
+    fn head(&self) -> usize {
+        (self.receptions % WINDOW as u64) as usize
+    }
+
+    /// Receptions in the ring (≤ WINDOW).
+    fn len(&self) -> usize {
+        self.receptions.min(WINDOW as u64) as usize
+    }
+
     /// The i-th kept reception, oldest first.
     fn at(&self, i: usize) -> (f64, u8) {
-        let index = (self.head + WINDOW - self.len + i) % WINDOW;
+        let index = (self.head() + WINDOW - self.len() + i) % WINDOW;
         (self.times.get(index).copied().unwrap_or(0.0), self.counters.get(index).copied().unwrap_or(0))
     }
 
@@ -219,7 +226,7 @@ impl Stream {
     fn interval(&self, per_type_counter: bool) -> Option<f64> {
         let mut values = [0f64; WINDOW];
         let mut n = 0;
-        for i in 1..self.len {
+        for i in 1..self.len() {
             let ((t0, c0), (t1, c1)) = (self.at(i - 1), self.at(i));
             let gap = t1 - t0;
             if !(gap > 0.0 && gap.is_finite()) {
@@ -501,29 +508,34 @@ impl Aircraft {
     /// when it is new to this aircraft.
     ///
     /// It takes the aircraft's parts, not the aircraft, so that the caller
-    /// can hold its transmitter at the same time.
+    /// can hold its transmitter at the same time. The message is written
+    /// once, into its latest slot, and copied from there as a whole (a
+    /// Basic ID also goes to its ID slot).
     fn file(
         latest: &mut [Option<Received>; SLOTS],
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
+        slot: usize,
+        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
-        let slot = slot_of(&received.message);
-        let mut new_key = None;
+        let entry = latest.get_mut(slot)?;
+        let received = entry.insert(received);
         match &received.message {
-            Message::BasicId(basic_id) => new_key = Self::file_basic_id(basic_ids, basic_id, received),
-            Message::Authentication(auth) => Self::file_auth_page(auth_pages, auth, received.time),
-            _ => {}
+            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, bytes, *received),
+            Message::Authentication(auth) => {
+                Self::file_auth_page(auth_pages, auth, received.time);
+                None
+            }
+            _ => None,
         }
-        if let Some(latest) = latest.get_mut(slot) {
-            *latest = Some(received);
-        }
-        new_key
     }
 
+    /// `bytes` are `basic_id`'s wire image as received.
     fn file_basic_id(
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         basic_id: &BasicId,
+        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
         let id_type = basic_id.id_type().code();
@@ -536,11 +548,23 @@ impl Aircraft {
                     usize::from(times[1] < times[0])
                 },
             );
-        let previous = basic_ids.get_mut(index)?.replace(received);
+        let entry = basic_ids.get_mut(index)?;
+        let previous_key = match entry {
+            // The same ID type and UAS ID as the one it replaces (an aircraft
+            // repeating its ID, the usual case): nothing new, and no key to
+            // build and compare.
+            Some(Received { message: Message::BasicId(b), .. })
+                if b.id_type().code() == id_type && b.as_bytes().get(UAS_ID) == bytes.get(UAS_ID) =>
+            {
+                *entry = Some(received);
+                return None;
+            }
+            Some(Received { message: Message::BasicId(b), .. }) => UasKey::of(b),
+            _ => None,
+        };
+        *entry = Some(received);
         let key = UasKey::of(basic_id)?;
-        let known =
-            matches!(previous, Some(Received { message: Message::BasicId(b), .. }) if UasKey::of(&b) == Some(key));
-        (!known).then_some(key)
+        (previous_key != Some(key)).then_some(key)
     }
 
     fn file_auth_page(auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES], auth: &Authentication, time: f64) {
@@ -628,6 +652,14 @@ impl UasKey {
     }
 }
 
+/// `*seen = seen.max(time)`, as one compare in the usual case: like
+/// `f64::max`, a NaN loses to a number.
+fn raise(seen: &mut f64, time: f64) {
+    if time > *seen || seen.is_nan() {
+        *seen = time;
+    }
+}
+
 /// `(transport, address)` packed in a u64 for the transmitter map.
 fn transmitter_key(transport: Transport, address: [u8; 6]) -> u64 {
     let [a, b, c, d, e, f] = address;
@@ -637,7 +669,8 @@ fn transmitter_key(transport: Transport, address: [u8; 6]) -> u64 {
         Transport::WifiBeacon => 2,
         Transport::WifiNan => 3,
     };
-    u64::from_be_bytes([0, index, a, b, c, d, e, f])
+    // Two loads (4 + 2 address bytes), the index on top.
+    u64::from(u32::from_le_bytes([a, b, c, d])) | u64::from(u16::from_le_bytes([e, f])) << 32 | u64::from(index) << 48
 }
 
 /// The other transport of the same radio.
@@ -842,22 +875,19 @@ impl Tracker {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
         let id = aircraft.id;
-        aircraft.last_seen = aircraft.last_seen.max(time);
+        raise(&mut aircraft.last_seen, time);
         let Aircraft { transmitters, latest, basic_ids, auth_pages, .. } = aircraft;
         let Some(transmitter) = transmitters.get_mut(tx) else {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
-        let mut decoded = false;
-        for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
-            let Ok(bytes) = <&[u8; MESSAGE_SIZE]>::try_from(chunk) else {
-                continue;
-            };
+        let (all_messages, _) = all.as_chunks::<MESSAGE_SIZE>();
+        for (position, bytes) in all_messages.iter().enumerate() {
             let Ok(message) = Message::decode(bytes) else {
                 undecodable += 1;
                 continue;
             };
-            decoded = true;
-            let Some(stream) = transmitter.streams.get_mut(slot_of(&message)) else {
+            let slot = slot_of(&message);
+            let Some(stream) = transmitter.streams.get_mut(slot) else {
                 continue;
             };
             if !stream.push(time, frame.counter, bytes, window) {
@@ -866,33 +896,41 @@ impl Tracker {
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if Aircraft::file(latest, basic_ids, auth_pages, received).is_some() {
+            if Aircraft::file(latest, basic_ids, auth_pages, slot, bytes, received).is_some() {
                 new_keys |= 1 << position;
             }
             messages += 1;
         }
-        if decoded {
-            transmitter.last_seen = transmitter.last_seen.max(time);
+        // Every message that is not undecodable decoded.
+        if usize::from(undecodable) < all_messages.len() {
+            raise(&mut transmitter.last_seen, time);
         }
         self.stats.messages += u64::from(messages);
         self.stats.duplicates += u64::from(duplicates);
         self.stats.undecodable += u64::from(undecodable);
-        let mut id = id;
-        if new_keys != 0 {
-            for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
-                if new_keys & (1 << position) == 0 {
-                    continue;
-                }
-                let key = match chunk.try_into().map(Message::decode) {
-                    Ok(Ok(Message::BasicId(basic_id))) => UasKey::of(&basic_id),
-                    _ => None,
-                };
-                if let Some(key) = key {
-                    id = self.claim(key, id);
-                }
+        let id = if new_keys != 0 { self.claim_new_keys(all, new_keys, id) } else { id };
+        FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
+    }
+
+    /// Claims the UAS IDs of the messages of `all` marked in `new_keys`
+    /// (bit i: message i); returns the surviving aircraft. Kept out of line:
+    /// it is rare, and a merge moves whole aircraft around.
+    #[cold]
+    #[inline(never)]
+    fn claim_new_keys(&mut self, all: &[u8], new_keys: u16, mut id: AircraftId) -> AircraftId {
+        for (position, chunk) in all.chunks_exact(MESSAGE_SIZE).enumerate() {
+            if new_keys & (1 << position) == 0 {
+                continue;
+            }
+            let key = match chunk.try_into().map(Message::decode) {
+                Ok(Ok(Message::BasicId(basic_id))) => UasKey::of(&basic_id),
+                _ => None,
+            };
+            if let Some(key) = key {
+                id = self.claim(key, id);
             }
         }
-        FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
+        id
     }
 
     /// The aircraft index and transmitter index for `(transport, address)`,
