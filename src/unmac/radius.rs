@@ -165,13 +165,51 @@ pub struct AircraftTerms {
     pub sources: [Source; 5],
 }
 
+/// The bits of [`INPUT_SATURATION`]. A double with the sign bit clear orders
+/// as its bits, so `v.to_bits() <= SATURATION_BITS` is exactly
+/// `+0.0 <= v <= INPUT_SATURATION` (NaN, ∞ and negative values fail it).
+const SATURATION_BITS: u64 = INPUT_SATURATION.to_bits();
+
 /// A non-negative finite value, saturated at [`INPUT_SATURATION`]; `None` otherwise.
 #[inline(always)]
 fn valid(v: f64) -> Option<f64> {
-    // "Finite and non-negative" as two plain comparisons (NaN fails both).
-    // Written against `f64::MAX`: `is_finite()` or `< ∞` become an integer
-    // classification of the bits (about 15 instructions instead of 4).
+    // The common case, `+0 <= v <= 1e100`, in one integer comparison; the
+    // rest (-0.0, saturation, invalid) out of line.
+    if v.to_bits() <= SATURATION_BITS { Some(v) } else { valid_rare(v) }
+}
+
+/// [`valid`] for the values outside `+0 ..= 1e100`: -0.0 is kept, larger
+/// finite values are saturated, the rest is `None`.
+#[cold]
+#[inline(never)]
+fn valid_rare(v: f64) -> Option<f64> {
     if (0.0..=f64::MAX).contains(&v) { Some(if v > INPUT_SATURATION { INPUT_SATURATION } else { v }) } else { None }
+}
+
+/// [`valid`] and positive (an interval).
+#[inline(always)]
+fn valid_positive(v: f64) -> Option<f64> {
+    // `0 < v <= 1e100`: the bits lie in `1 ..= SATURATION_BITS`.
+    if v.to_bits().wrapping_sub(1) < SATURATION_BITS { Some(v) } else { valid_rare(v).filter(|&v| v > 0.0) }
+}
+
+/// A velocity with both components finite, each clamped to
+/// `±INPUT_SATURATION`; `None` otherwise.
+#[inline(always)]
+fn valid_velocity(e: f64, n: f64) -> Option<[f64; 2]> {
+    const MAGNITUDE: u64 = !(1 << 63);
+    // `|e|, |n| <= 1e100` (the clamp changes nothing): two integer comparisons.
+    if (e.to_bits() & MAGNITUDE) <= SATURATION_BITS && (n.to_bits() & MAGNITUDE) <= SATURATION_BITS {
+        Some([e, n])
+    } else {
+        valid_velocity_rare(e, n)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn valid_velocity_rare(e: f64, n: f64) -> Option<[f64; 2]> {
+    if e.is_finite() && n.is_finite() { Some([clamp_component(e), clamp_component(n)]) } else { None }
 }
 
 #[inline]
@@ -228,15 +266,16 @@ impl AircraftTerms {
                 .unwrap_or((params.max_speed_mps, Source::Fallback));
             let (dt, ds) = state
                 .interval_s
-                .and_then(|i| valid(i.value).filter(|&v| v > 0.0).map(|v| (v, i.source)))
+                .and_then(|i| valid_positive(i.value).map(|v| (v, i.source)))
                 .unwrap_or((params.default_interval_s, Source::Fallback));
             (v, vs, dt, ds)
         };
 
         let (velocity, vel_src) = match state.velocity {
-            Some(v) if profile.uses_direction() && v.value.is_finite() => {
-                (Some([clamp_component(v.value.east_mps), clamp_component(v.value.north_mps)]), v.source)
-            }
+            Some(v) if profile.uses_direction() => match valid_velocity(v.value.east_mps, v.value.north_mps) {
+                Some(v2) => (Some(v2), v.source),
+                None => (None, Source::Unused),
+            },
             _ => (None, Source::Unused),
         };
 
@@ -301,7 +340,8 @@ pub(crate) fn combine_inline(profile: Profile, a: &AircraftTerms, b: &AircraftTe
         Profile::Candidate3 => match (a.velocity, b.velocity) {
             (Some(va), Some(vb)) => {
                 let s = closing_speed(a, b, va, vb);
-                if s.is_finite() {
+                // `s.is_finite()` as two comparisons (see `valid`).
+                if (-f64::MAX..=f64::MAX).contains(&s) {
                     closing_speed_mps = Some(s);
                     mobility_src = [a.sources[3], b.sources[3]];
                     (if s > 0.0 { s } else { 0.0 }) * interval_s
@@ -528,8 +568,127 @@ pub(crate) mod tests {
             })
     }
 
+    /// The resolution as first written (before the integer fast paths of
+    /// `valid`): the reference the optimised [`AircraftTerms::resolve`] must
+    /// equal bit for bit.
+    fn resolve_reference(profile: Profile, state: &AircraftState, params: &Parameters) -> AircraftTerms {
+        fn valid(v: f64) -> Option<f64> {
+            if v.is_finite() && v >= 0.0 { Some(if v > INPUT_SATURATION { INPUT_SATURATION } else { v }) } else { None }
+        }
+        let bound_af = params.airframe_bound_m;
+        let given_af =
+            state.airframe.and_then(|a| valid(a.value.size_m).map(|s| (s, a.source, a.value.is_upper_bound)));
+        let (airframe_m, af_src, af_ub) = match profile {
+            Profile::Mac | Profile::Candidate2 | Profile::Candidate3 => {
+                given_af.unwrap_or((bound_af, Source::Fallback, true))
+            }
+            Profile::RemoteId | Profile::RemoteIdAccuracy | Profile::Candidate1 => match given_af {
+                Some(g) if g.0 > bound_af => g,
+                _ => (bound_af, Source::Bound, true),
+            },
+        };
+        let bound_loc = params.localization_bound_m;
+        let (localization_m, loc_src) = match profile {
+            Profile::Mac => (0.0, Source::Unused),
+            Profile::RemoteId => (bound_loc, Source::Bound),
+            Profile::RemoteIdAccuracy => state
+                .accuracy_bound_m
+                .and_then(|a| valid(a.value).map(|v| (v, a.source)))
+                .unwrap_or((bound_loc, Source::Fallback)),
+            Profile::Candidate1 | Profile::Candidate2 | Profile::Candidate3 => state
+                .sigma_h_m
+                .and_then(|s| valid(s.value).map(|v| (params.confidence_factor * v, s.source)))
+                .unwrap_or((bound_loc, Source::Fallback)),
+        };
+        let (speed_mps, speed_src, interval_s, interval_src) = if profile == Profile::Mac {
+            (0.0, Source::Unused, 0.0, Source::Unused)
+        } else {
+            let (v, vs) = state
+                .speed_mps
+                .and_then(|s| valid(s.value).map(|v| (v, s.source)))
+                .unwrap_or((params.max_speed_mps, Source::Fallback));
+            let (dt, ds) = state
+                .interval_s
+                .and_then(|i| valid(i.value).filter(|&v| v > 0.0).map(|v| (v, i.source)))
+                .unwrap_or((params.default_interval_s, Source::Fallback));
+            (v, vs, dt, ds)
+        };
+        let (velocity, vel_src) = match state.velocity {
+            Some(v) if profile.uses_direction() && v.value.is_finite() => {
+                (Some([clamp_component(v.value.east_mps), clamp_component(v.value.north_mps)]), v.source)
+            }
+            _ => (None, Source::Unused),
+        };
+        let p = state.position.value;
+        AircraftTerms {
+            airframe_m,
+            localization_m,
+            speed_mps,
+            interval_s,
+            velocity,
+            position: [p.east_m, p.north_m],
+            airframe_is_upper_bound: af_ub,
+            sources: [af_src, loc_src, speed_src, vel_src, interval_src],
+        }
+    }
+
+    /// Every number of `t` as bits (so that -0.0 and 0.0 differ), with the flags and sources.
+    fn terms_bits(t: &AircraftTerms) -> ([u64; 6], Option<[u64; 2]>, bool, [Source; 5]) {
+        let b = |v: f64| v.to_bits();
+        (
+            [b(t.airframe_m), b(t.localization_m), b(t.speed_mps), b(t.interval_s), b(t.position[0]), b(t.position[1])],
+            t.velocity.map(|[e, n]| [b(e), b(n)]),
+            t.airframe_is_upper_bound,
+            t.sources,
+        )
+    }
+
+    /// Values at and around the edges of the fast paths: ±0, subnormals,
+    /// the saturation and its neighbours, ∞, NaN of either sign.
+    fn edge_f64() -> impl Strategy<Value = f64> {
+        let sat = INPUT_SATURATION;
+        prop_oneof![
+            Just(0.0),
+            Just(-0.0),
+            Just(f64::from_bits(1)),
+            Just(-f64::from_bits(1)),
+            Just(f64::MIN_POSITIVE),
+            Just(sat),
+            Just(f64::from_bits(sat.to_bits() + 1)),
+            Just(f64::from_bits(sat.to_bits() - 1)),
+            Just(-sat),
+            Just(-f64::from_bits(sat.to_bits() + 1)),
+            Just(f64::MAX),
+            Just(f64::INFINITY),
+            Just(f64::NEG_INFINITY),
+            Just(f64::NAN),
+            Just(-f64::NAN),
+            any::<f64>(),
+        ]
+    }
+
+    /// A state whose every input is present and drawn from [`edge_f64`].
+    fn edge_state() -> impl Strategy<Value = AircraftState> {
+        (prop::array::uniform8(edge_f64()), any::<bool>()).prop_map(|(v, ub)| {
+            AircraftState::at(v[7], -v[7], Source::Truth)
+                .with_speed(v[0], Source::Location)
+                .with_velocity(v[1], v[2], Source::Location)
+                .with_airframe(v[3], ub, Source::Extension)
+                .with_sigma_h(v[4], Source::Extension)
+                .with_accuracy_bound(v[5], Source::Location)
+                .with_interval(v[6], Source::Observed)
+        })
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        #[test]
+        fn resolve_equals_reference(a in prop_oneof![any_state(), edge_state()]) {
+            for p in Profile::ALL {
+                prop_assert_eq!(terms_bits(&AircraftTerms::resolve(p, &a, &P)), terms_bits(&resolve_reference(p, &a, &P)), "{:?}", p);
+            }
+        }
 
         #[test]
         fn finite_symmetric_and_above_mac(a in any_state(), b in any_state()) {
