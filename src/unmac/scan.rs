@@ -22,8 +22,9 @@
 //! (`Δp·Δv ≥ 0`) has a mobility term of exactly 0, found without the root and
 //! the division. When the fleet spreads so far that the grid would exceed
 //! `4N + 16` cells, cells grow; in the extreme a single cell is plain
-//! all-pairs. `par_scan` and `par_count` (feature `sim`) split the rows
-//! over rayon's threads and give the same pairs in the same order.
+//! all-pairs. `par_scan` and `par_count` (feature `sim`) also resolve the
+//! aircraft and gather them into grid order on rayon's threads, split the
+//! rows over the threads and give the same pairs in the same order.
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -77,21 +78,58 @@ pub fn scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> 
     out
 }
 
-/// Per-aircraft terms of the exact radius, in grid order (the pre-filter
-/// reads only `xs`, `ys` and `hs`).
+/// Per-aircraft terms of the exact radius (the pre-filter reads only `xs`,
+/// `ys` and `hs`).
 #[derive(Clone, Copy)]
 struct Exact {
     airframe: f64,
     localization: f64,
     speed: f64,
     interval: f64,
-    /// Velocity (Candidate 3 with a known velocity; else unused).
-    vx: f64,
-    vy: f64,
     /// Index into the input slice.
     orig: usize,
-    /// Candidate 3 with a known velocity: the radius needs the closing speed.
-    directional: bool,
+}
+
+/// What the grid geometry needs of one aircraft, in input order.
+#[derive(Clone, Copy)]
+struct Geo {
+    /// Position; `x` is NaN for an aircraft that takes part in no pair.
+    x: f64,
+    y: f64,
+    /// `d/2 + ε`: the reach without its mobility part.
+    base: f64,
+    /// `V̂`: the speed, or `|v|` when larger (Candidate 3).
+    speed_bound: f64,
+    /// Interval used (s).
+    interval: f64,
+}
+
+/// Candidate 3's velocity, `[NaN, NaN]` when unknown (a valid velocity is finite).
+type Vel = [f64; 2];
+const NO_VEL: Vel = [f64::NAN; 2];
+
+/// Resolve one aircraft for the grid: its geometry, the terms of the exact
+/// radius and (Candidate 3) its velocity.
+#[inline(always)]
+fn resolve_one(profile: Profile, i: usize, state: &AircraftState, params: &Parameters) -> (Geo, Exact, Vel) {
+    let t = AircraftTerms::resolve_inline(profile, state, params);
+    let x = if eligible(state) { t.position[0] } else { f64::NAN };
+    let geo = Geo {
+        x,
+        y: t.position[1],
+        base: t.airframe_m * 0.5 + t.localization_m,
+        speed_bound: t.speed_bound(),
+        interval: t.interval_s,
+    };
+    let exact = Exact {
+        airframe: t.airframe_m,
+        localization: t.localization_m,
+        speed: t.speed_mps,
+        interval: t.interval_s,
+        orig: i,
+    };
+    let vel = if profile.uses_direction() { t.velocity.unwrap_or(NO_VEL) } else { NO_VEL };
+    (geo, exact, vel)
 }
 
 /// Cells per size unit across: a cell is `size/KX` wide.
@@ -119,7 +157,7 @@ pub fn scan_each(profile: Profile, states: &[AircraftState], params: &Parameters
 pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
     with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
         let mut out = Vec::new();
-        g.search_rows(pr, rows, block, &mut |c| out.push(c));
+        g.search_rows_for(pr, rows, block, &mut |c| out.push(c));
         out
     })
     .into_iter()
@@ -133,7 +171,7 @@ pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters)
 pub fn par_count(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
     with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
         let mut n = 0usize;
-        g.search_rows(pr, rows, block, &mut |_| n += 1);
+        g.search_rows_for(pr, rows, block, &mut |_| n += 1);
         n
     })
     .into_iter()
@@ -151,7 +189,7 @@ fn par_profile<T: Send>(
     each: impl Fn(&Grid, core::ops::Range<usize>, &mut [u8; BLOCK]) -> T + Sync,
 ) -> Vec<T> {
     use rayon::prelude::*;
-    let Some(g) = Grid::build(profile, states, params) else { return Vec::new() };
+    let Some(g) = Grid::build(profile, states, params, Exec::Parallel) else { return Vec::new() };
     // A few chunks per thread, so that work stealing evens out dense rows.
     let chunks = (4 * rayon::current_num_threads()).clamp(1, g.ny);
     (0..chunks)
@@ -168,20 +206,21 @@ fn par_profile<T: Send>(
 /// dispatch is compiled for a constant profile.
 #[inline(always)]
 fn scan_profile(profile: Profile, states: &[AircraftState], params: &Parameters, mut f: impl FnMut(Conflict)) {
-    if let Some(g) = Grid::build(profile, states, params) {
+    if let Some(g) = Grid::build(profile, states, params, Exec::Sequential) {
         let mut block = [0u8; BLOCK];
-        g.search_rows(profile, 0..g.ny, &mut block, &mut f);
+        g.search_rows_for(profile, 0..g.ny, &mut block, &mut f);
     }
 }
 
 /// The fleet of one profile sorted into cells, in struct-of-arrays form.
 struct Grid {
-    /// Position, reach (slacked) and search radius per aircraft, grid order.
+    /// Position and reach (slacked) per aircraft, grid order.
     xs: Vec<f64>,
     ys: Vec<f64>,
     hs: Vec<f64>,
-    rs: Vec<f64>,
     exact: Vec<Exact>,
+    /// Candidate 3: velocity per aircraft, grid order (empty otherwise).
+    vel: Vec<Vel>,
     /// Cell start offsets, row-major, `nx·ny + 1` entries.
     start: Vec<usize>,
     nx: usize,
@@ -190,38 +229,81 @@ struct Grid {
     y0: f64,
     w: f64,
     hgt: f64,
+    /// The largest reach.
+    h_max: f64,
     /// Absolute slack for rounding in coordinates (m).
     slack: f64,
 }
 
+/// How the build runs its two per-aircraft passes (resolve, gather).
+#[derive(Clone, Copy, PartialEq)]
+enum Exec {
+    Sequential,
+    /// On rayon's threads (feature `sim`).
+    #[cfg(feature = "sim")]
+    Parallel,
+}
+
 impl Grid {
-    /// Resolve each eligible aircraft once and sort them into cells;
-    /// `None` when fewer than two aircraft take part.
+    /// Resolve each aircraft once and sort the eligible ones into cells;
+    /// `None` when fewer than two take part.
     #[inline(always)]
-    fn build(profile: Profile, states: &[AircraftState], params: &Parameters) -> Option<Self> {
-        let ids: Vec<usize> = (0..states.len()).filter(|&i| eligible(&states[i])).collect();
-        let n = ids.len();
-        if n < 2 {
+    fn build(profile: Profile, states: &[AircraftState], params: &Parameters, exec: Exec) -> Option<Self> {
+        let directional = profile.uses_direction();
+        // Pass 1, in input order: each aircraft resolved once, for this profile.
+        let (mut geo, exact_in, vel_in): (Vec<Geo>, Vec<Exact>, Vec<Vel>) = match exec {
+            Exec::Sequential => {
+                let mut geo = Vec::with_capacity(states.len());
+                let mut exact = Vec::with_capacity(states.len());
+                let mut vel = Vec::with_capacity(if directional { states.len() } else { 0 });
+                for (i, s) in states.iter().enumerate() {
+                    let (g, e, v) = resolve_one(profile, i, s, params);
+                    geo.push(g);
+                    exact.push(e);
+                    if directional {
+                        vel.push(v);
+                    }
+                }
+                (geo, exact, vel)
+            }
+            #[cfg(feature = "sim")]
+            Exec::Parallel => {
+                use rayon::prelude::*;
+                // The closure is compiled once for every profile: dispatch inside.
+                let it = states
+                    .par_iter()
+                    .enumerate()
+                    .map(|(i, s)| with_profile!(profile, |pr| resolve_one(pr, i, s, params)));
+                if directional {
+                    let (geo, (exact, vel)) = it.map(|(g, e, v)| (g, (e, v))).unzip();
+                    (geo, exact, vel)
+                } else {
+                    let (geo, exact) = it.map(|(g, e, _)| (g, e)).unzip();
+                    (geo, exact, Vec::new())
+                }
+            }
+        };
+
+        // The fleet's largest interval and bounding box, over the eligible.
+        let (mut m, mut dt_max) = (0usize, 0.0f64);
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for g in geo.iter().filter(|g| !g.x.is_nan()) {
+            m += 1;
+            dt_max = dt_max.max(g.interval);
+            x0 = x0.min(g.x);
+            x1 = x1.max(g.x);
+            y0 = y0.min(g.y);
+            y1 = y1.max(g.y);
+        }
+        if m < 2 {
             return None;
         }
-        // Each aircraft resolved once, for this profile.
-        let terms: Vec<AircraftTerms> =
-            ids.iter().map(|&i| AircraftTerms::resolve_inline(profile, &states[i], params)).collect();
-
         // Per-aircraft reach `h = d/2 + ε + V̂·Δt_max` (V̂ = speed, or |v| when
-        // larger): every pair radius is at most `h_i + h_j`.
-        let dt_max = terms.iter().fold(0.0f64, |m, t| m.max(t.interval_s));
-        let reach: Vec<f64> = terms
-            .iter()
-            .map(|t| (t.airframe_m * 0.5 + t.localization_m + t.speed_bound() * dt_max) * REACH_SLACK + REACH_FLOOR)
-            .collect();
-        let h_max = reach.iter().fold(0.0f64, |m, &h| m.max(h));
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for t in &terms {
-            x0 = x0.min(t.position[0]);
-            x1 = x1.max(t.position[0]);
-            y0 = y0.min(t.position[1]);
-            y1 = y1.max(t.position[1]);
+        // larger): every pair radius is at most `h_i + h_j`. Stored in `base`.
+        let mut h_max = 0.0f64;
+        for g in geo.iter_mut().filter(|g| !g.x.is_nan()) {
+            g.base = (g.base + g.speed_bound * dt_max) * REACH_SLACK + REACH_FLOOR;
+            h_max = h_max.max(g.base);
         }
         let (ex, ey) = (x1 - x0, y1 - y0);
         let mag = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs());
@@ -230,7 +312,7 @@ impl Grid {
         // The largest search radius: every conflicting pair is closer.
         let size = 2.0 * h_max * (1.0 + 1e-12) + slack;
         let (mut w, mut hgt) = (size / KX as f64, size / KY as f64);
-        let cap = (4 * n + 16) as f64;
+        let cap = (4 * m + 16) as f64;
         let (nx, ny) = if !(ex.is_finite() && ey.is_finite() && w.is_finite() && hgt.is_finite() && w > 0.0) {
             (1, 1)
         } else {
@@ -245,77 +327,101 @@ impl Grid {
                 hgt *= grow;
             }
         };
-        let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
-        let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
+        let key = |g: &Geo| (((g.y - y0) / hgt) as usize).min(ny - 1) * nx + (((g.x - x0) / w) as usize).min(nx - 1);
 
         // Counting sort into cells, row-major: cell start offsets and the
-        // permutation (no per-cell vectors).
+        // permutation (no per-cell vectors). `start[k]` counts up to the end
+        // of cell k; placing the aircraft from the last down moves it back
+        // to the start, keeping input order within a cell.
         let cells = nx * ny;
         let mut start = vec![0usize; cells + 1];
-        let keys: Vec<usize> = terms.iter().map(|t| row(t.position[1]) * nx + col(t.position[0])).collect();
-        for &k in &keys {
-            start[k + 1] += 1;
+        for g in geo.iter().filter(|g| !g.x.is_nan()) {
+            start[key(g)] += 1;
         }
-        for c in 0..cells {
-            start[c + 1] += start[c];
+        for c in 1..cells {
+            start[c] += start[c - 1];
         }
-        let mut fill = start.clone();
-        let mut order = vec![0usize; n];
-        for (t, &k) in keys.iter().enumerate() {
-            order[fill[k]] = t;
-            fill[k] += 1;
+        start[cells] = m;
+        let mut order = vec![0usize; m];
+        for (t, g) in geo.iter().enumerate().rev().filter(|(_, g)| !g.x.is_nan()) {
+            let k = key(g);
+            start[k] -= 1;
+            order[start[k]] = t;
         }
-        drop(fill);
-        drop(keys);
 
-        // One gather pass in grid order: `order` is a random permutation of
-        // the fleet, so each aircraft's terms are read once (five separate
-        // gathers cost five cache misses per aircraft).
-        let directional = profile.uses_direction();
-        let (mut xs, mut ys, mut hs, mut rs) =
-            (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
-        let mut exact: Vec<Exact> = Vec::with_capacity(n);
-        for &t in &order {
-            let (term, h) = (&terms[t], reach[t]);
-            xs.push(term.position[0]);
-            ys.push(term.position[1]);
-            hs.push(h);
-            // Aircraft p only needs to look as far as `h_p + max h`.
-            rs.push((h + h_max) * (1.0 + 1e-12) + slack);
-            let v = if directional { term.velocity } else { None };
-            let [vx, vy] = v.unwrap_or([0.0; 2]);
-            exact.push(Exact {
-                airframe: term.airframe_m,
-                localization: term.localization_m,
-                speed: term.speed_mps,
-                interval: term.interval_s,
-                vx,
-                vy,
-                orig: ids[t],
-                directional: v.is_some(),
-            });
-        }
-        Some(Grid { xs, ys, hs, rs, exact, start, nx, ny, x0, y0, w, hgt, slack })
+        // The gather, in grid order: `order` is a random permutation of the
+        // fleet, so each aircraft's values are read once.
+        let gather = |t: usize| {
+            let g = &geo[t];
+            (g.x, g.y, g.base, exact_in[t])
+        };
+        let (xs, ys, hs, exact, vel) = match exec {
+            Exec::Sequential => {
+                let (mut xs, mut ys, mut hs) = (Vec::with_capacity(m), Vec::with_capacity(m), Vec::with_capacity(m));
+                let mut exact = Vec::with_capacity(m);
+                for &t in &order {
+                    let (x, y, h, e) = gather(t);
+                    xs.push(x);
+                    ys.push(y);
+                    hs.push(h);
+                    exact.push(e);
+                }
+                let vel = if directional { order.iter().map(|&t| vel_in[t]).collect() } else { Vec::new() };
+                (xs, ys, hs, exact, vel)
+            }
+            #[cfg(feature = "sim")]
+            Exec::Parallel => {
+                use rayon::prelude::*;
+                let (xs, (ys, (hs, exact))) = order
+                    .par_iter()
+                    .map(|&t| {
+                        let (x, y, h, e) = gather(t);
+                        (x, (y, (h, e)))
+                    })
+                    .unzip();
+                let vel = if directional { order.par_iter().map(|&t| vel_in[t]).collect() } else { Vec::new() };
+                (xs, ys, hs, exact, vel)
+            }
+        };
+        Some(Grid { xs, ys, hs, exact, vel, start, nx, ny, x0, y0, w, hgt, h_max, slack })
     }
 
-    /// Every conflicting pair whose lower-ordered aircraft lies in cell rows
-    /// `rows`, in grid order.
+    /// [`Grid::search_rows`] for `profile`.
     #[inline(always)]
-    fn search_rows(
+    fn search_rows_for(
         &self,
         profile: Profile,
         rows: core::ops::Range<usize>,
         block: &mut [u8; BLOCK],
         f: &mut impl FnMut(Conflict),
     ) {
-        let Grid { xs, ys, hs, rs, exact, start, nx, ny, x0, y0, w, hgt, slack } = self;
-        let (nx, ny, x0, y0, w, hgt, slack) = (*nx, *ny, *x0, *y0, *w, *hgt, *slack);
+        if profile.uses_direction() {
+            self.search_rows::<true>(rows, block, f)
+        } else {
+            self.search_rows::<false>(rows, block, f)
+        }
+    }
+
+    /// Every conflicting pair whose lower-ordered aircraft lies in cell rows
+    /// `rows`, in grid order.
+    #[inline(always)]
+    fn search_rows<const DIRECTIONAL: bool>(
+        &self,
+        rows: core::ops::Range<usize>,
+        block: &mut [u8; BLOCK],
+        f: &mut impl FnMut(Conflict),
+    ) {
+        let Grid { xs, ys, hs, exact, vel, start, nx, ny, x0, y0, w, hgt, h_max, slack } = self;
+        let (nx, ny, x0, y0, w, hgt, h_max, slack) = (*nx, *ny, *x0, *y0, *w, *hgt, *h_max, *slack);
+        // Slices by value in the closures below (`move`): their lengths stay
+        // in registers instead of being reloaded after each call of `f`.
+        let (xs, ys, hs): (&[f64], &[f64], &[f64]) = (xs, ys, hs);
+        let (exact, vel): (&[Exact], &[Vel]) = (exact, vel);
         let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
         let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
-        let directional = profile.uses_direction();
 
         // The exact test of one pair that passed the pre-filter.
-        let mut test = |p: usize, q: usize| {
+        let mut test = move |p: usize, q: usize| {
             // The same operations as `distance_m`: bit-identical distance.
             let dx = xs[q] - xs[p];
             let dy = ys[q] - ys[p];
@@ -324,11 +430,15 @@ impl Grid {
             // Same operations, in the same order, as `combine`: bit-identical radius.
             let interval = if eq.interval > ep.interval { eq.interval } else { ep.interval };
             let static_m = (ep.airframe + eq.airframe) * 0.5 + (ep.localization + eq.localization);
-            let r = if directional && ep.directional && eq.directional {
+            // Candidate 3 with both velocities known (a known one is not NaN).
+            // A constant parameter, not a captured flag: the closures are
+            // compiled once per value of it, each without the other's branch.
+            let (vp, vq) = if DIRECTIONAL { (vel[p], vel[q]) } else { (NO_VEL, NO_VEL) };
+            let r = if DIRECTIONAL && !vp[0].is_nan() && !vq[0].is_nan() {
                 // `closing_speed`: swapping the two aircraft negates both
                 // differences, so every product, and the result, is the same.
-                let dvx = eq.vx - ep.vx;
-                let dvy = eq.vy - ep.vy;
+                let dvx = vq[0] - vp[0];
+                let dvy = vq[1] - vp[1];
                 let dot = dx * dvx + dy * dvy;
                 if d2 > 0.0 && (0.0..=f64::MAX).contains(&dot) {
                     // Receding or level: `s = -dot/|Δp|` is finite and ≤ 0,
@@ -357,7 +467,7 @@ impl Grid {
 
         // The pre-filter `d² ≤ (h_p + h_q)²` over a run of candidates `lo..hi`,
         // branch-free into a block of indices; then the exact test for those.
-        let mut run = |p: usize, lo: usize, hi: usize| {
+        let mut run = move |p: usize, lo: usize, hi: usize| {
             let (xp, yp, hp) = (xs[p], ys[p], hs[p]);
             let mut lo = lo;
             while lo < hi {
@@ -402,7 +512,8 @@ impl Grid {
         for iy in rows {
             for id in iy * nx..(iy + 1) * nx {
                 for p in start[id]..start[id + 1] {
-                    let (xp, yp, rp) = (xs[p], ys[p], rs[p]);
+                    // Aircraft p only needs to look as far as `h_p + max h`.
+                    let (xp, yp, rp) = (xs[p], ys[p], (hs[p] + h_max) * (1.0 + 1e-12) + slack);
                     let (c_lo, c_hi) = (col(xp - rp), col(xp + rp));
                     // The rest of the own cell and the cells to its right: one run.
                     run(p, p + 1, start[iy * nx + c_hi + 1]);
