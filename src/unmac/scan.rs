@@ -81,13 +81,15 @@ pub fn scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> 
 /// Per-aircraft terms of the exact radius (the pre-filter reads only `xs`,
 /// `ys` and `hs`).
 #[derive(Clone, Copy)]
-struct Exact {
+struct Exact<V> {
     airframe: f64,
     localization: f64,
     speed: f64,
     interval: f64,
     /// Index into the input slice.
     orig: usize,
+    /// Candidate 3's velocity ([`VelSlot`]).
+    vel: V,
 }
 
 /// What the grid geometry needs of one aircraft, in input order.
@@ -108,10 +110,42 @@ struct Geo {
 type Vel = [f64; 2];
 const NO_VEL: Vel = [f64::NAN; 2];
 
+/// The velocity slot of [`Exact`]: a [`Vel`] for Candidate 3, nothing (no
+/// bytes) for the other profiles.
+trait VelSlot: Copy + Send + Sync {
+    /// The profile uses the closing speed.
+    const DIRECTIONAL: bool;
+    fn new(v: Option<Vel>) -> Self;
+    /// The velocity, [`NO_VEL`] when unknown.
+    fn get(self) -> Vel;
+}
+
+impl VelSlot for () {
+    const DIRECTIONAL: bool = false;
+    #[inline(always)]
+    fn new(_: Option<Vel>) -> Self {}
+    #[inline(always)]
+    fn get(self) -> Vel {
+        NO_VEL
+    }
+}
+
+impl VelSlot for Vel {
+    const DIRECTIONAL: bool = true;
+    #[inline(always)]
+    fn new(v: Option<Vel>) -> Self {
+        v.unwrap_or(NO_VEL)
+    }
+    #[inline(always)]
+    fn get(self) -> Vel {
+        self
+    }
+}
+
 /// Resolve one aircraft for the grid: its geometry, the terms of the exact
 /// radius and (Candidate 3) its velocity.
 #[inline(always)]
-fn resolve_one(profile: Profile, i: usize, state: &AircraftState, params: &Parameters) -> (Geo, Exact, Vel) {
+fn resolve_one<V: VelSlot>(profile: Profile, i: usize, state: &AircraftState, params: &Parameters) -> (Geo, Exact<V>) {
     let t = AircraftTerms::resolve_inline(profile, state, params);
     let x = if eligible(state) { t.position[0] } else { f64::NAN };
     let geo = Geo {
@@ -127,9 +161,9 @@ fn resolve_one(profile: Profile, i: usize, state: &AircraftState, params: &Param
         speed: t.speed_mps,
         interval: t.interval_s,
         orig: i,
+        vel: V::new(t.velocity),
     };
-    let vel = if profile.uses_direction() { t.velocity.unwrap_or(NO_VEL) } else { NO_VEL };
-    (geo, exact, vel)
+    (geo, exact)
 }
 
 /// Cells per size unit across: a cell is `size/KX` wide.
@@ -155,41 +189,55 @@ pub fn scan_each(profile: Profile, states: &[AircraftState], params: &Parameters
 /// searched as [`scan_each`] does and collected in row order.
 #[cfg(feature = "sim")]
 pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
-    with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
-        let mut out = Vec::new();
-        g.search_rows_for(pr, rows, block, &mut |c| out.push(c));
-        out
+    fn each<V: VelSlot>(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
+        par_profile::<V, _>(profile, states, params, |g, rows, block| {
+            let mut out = Vec::new();
+            g.search_rows(rows, block, &mut |c| out.push(c));
+            out
+        })
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+    with_profile!(profile, |pr| if pr.uses_direction() {
+        each::<Vel>(pr, states, params)
+    } else {
+        each::<()>(pr, states, params)
     })
-    .into_iter()
-    .flatten()
-    .collect())
 }
 
 /// The number of conflicting pairs, on every core (feature `sim`, rayon):
 /// `scan(..).len()` without collecting.
 #[cfg(feature = "sim")]
 pub fn par_count(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
-    with_profile!(profile, |pr| par_profile(pr, states, params, |g, rows, block| {
-        let mut n = 0usize;
-        g.search_rows_for(pr, rows, block, &mut |_| n += 1);
-        n
+    fn each<V: VelSlot>(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
+        par_profile::<V, _>(profile, states, params, |g, rows, block| {
+            let mut n = 0usize;
+            g.search_rows(rows, block, &mut |_| n += 1);
+            n
+        })
+        .into_iter()
+        .sum()
+    }
+    with_profile!(profile, |pr| if pr.uses_direction() {
+        each::<Vel>(pr, states, params)
+    } else {
+        each::<()>(pr, states, params)
     })
-    .into_iter()
-    .sum())
 }
 
 /// Build the grid, then run `each` over chunks of rows in parallel; the
 /// results in row order.
 #[cfg(feature = "sim")]
 #[inline(always)]
-fn par_profile<T: Send>(
+fn par_profile<V: VelSlot, T: Send>(
     profile: Profile,
     states: &[AircraftState],
     params: &Parameters,
-    each: impl Fn(&Grid, core::ops::Range<usize>, &mut [u8; BLOCK]) -> T + Sync,
+    each: impl Fn(&Grid<V>, core::ops::Range<usize>, &mut [u8; BLOCK]) -> T + Sync,
 ) -> Vec<T> {
     use rayon::prelude::*;
-    let Some(g) = Grid::build(profile, states, params, Exec::Parallel) else { return Vec::new() };
+    let Some(g) = Grid::<V>::build(profile, states, params, Exec::Parallel) else { return Vec::new() };
     // A few chunks per thread, so that work stealing evens out dense rows.
     let chunks = (4 * rayon::current_num_threads()).clamp(1, g.ny);
     (0..chunks)
@@ -205,22 +253,30 @@ fn par_profile<T: Send>(
 /// [`scan_each`] for one profile; forced inline so that each arm of the
 /// dispatch is compiled for a constant profile.
 #[inline(always)]
-fn scan_profile(profile: Profile, states: &[AircraftState], params: &Parameters, mut f: impl FnMut(Conflict)) {
-    if let Some(g) = Grid::build(profile, states, params, Exec::Sequential) {
+fn scan_profile(profile: Profile, states: &[AircraftState], params: &Parameters, f: impl FnMut(Conflict)) {
+    if profile.uses_direction() {
+        scan_with::<Vel>(profile, states, params, f)
+    } else {
+        scan_with::<()>(profile, states, params, f)
+    }
+}
+
+/// [`scan_profile`] with Candidate 3's velocity slot `V`.
+#[inline(always)]
+fn scan_with<V: VelSlot>(profile: Profile, states: &[AircraftState], params: &Parameters, mut f: impl FnMut(Conflict)) {
+    if let Some(g) = Grid::<V>::build(profile, states, params, Exec::Sequential) {
         let mut block = [0u8; BLOCK];
-        g.search_rows_for(profile, 0..g.ny, &mut block, &mut f);
+        g.search_rows(0..g.ny, &mut block, &mut f);
     }
 }
 
 /// The fleet of one profile sorted into cells, in struct-of-arrays form.
-struct Grid {
+struct Grid<V> {
     /// Position and reach (slacked) per aircraft, grid order.
     xs: Vec<f64>,
     ys: Vec<f64>,
     hs: Vec<f64>,
-    exact: Vec<Exact>,
-    /// Candidate 3: velocity per aircraft, grid order (empty otherwise).
-    vel: Vec<Vel>,
+    exact: Vec<Exact<V>>,
     /// Cell start offsets, row-major, `nx·ny + 1` entries.
     start: Vec<usize>,
     nx: usize,
@@ -244,43 +300,31 @@ enum Exec {
     Parallel,
 }
 
-impl Grid {
+impl<V: VelSlot> Grid<V> {
     /// Resolve each aircraft once and sort the eligible ones into cells;
     /// `None` when fewer than two take part.
     #[inline(always)]
     fn build(profile: Profile, states: &[AircraftState], params: &Parameters, exec: Exec) -> Option<Self> {
-        let directional = profile.uses_direction();
         // Pass 1, in input order: each aircraft resolved once, for this profile.
-        let (mut geo, exact_in, vel_in): (Vec<Geo>, Vec<Exact>, Vec<Vel>) = match exec {
+        let (mut geo, exact_in): (Vec<Geo>, Vec<Exact<V>>) = match exec {
             Exec::Sequential => {
-                let mut geo = Vec::with_capacity(states.len());
-                let mut exact = Vec::with_capacity(states.len());
-                let mut vel = Vec::with_capacity(if directional { states.len() } else { 0 });
+                let (mut geo, mut exact) = (Vec::with_capacity(states.len()), Vec::with_capacity(states.len()));
                 for (i, s) in states.iter().enumerate() {
-                    let (g, e, v) = resolve_one(profile, i, s, params);
+                    let (g, e) = resolve_one(profile, i, s, params);
                     geo.push(g);
                     exact.push(e);
-                    if directional {
-                        vel.push(v);
-                    }
                 }
-                (geo, exact, vel)
+                (geo, exact)
             }
             #[cfg(feature = "sim")]
             Exec::Parallel => {
                 use rayon::prelude::*;
                 // The closure is compiled once for every profile: dispatch inside.
-                let it = states
+                states
                     .par_iter()
                     .enumerate()
-                    .map(|(i, s)| with_profile!(profile, |pr| resolve_one(pr, i, s, params)));
-                if directional {
-                    let (geo, (exact, vel)) = it.map(|(g, e, v)| (g, (e, v))).unzip();
-                    (geo, exact, vel)
-                } else {
-                    let (geo, exact) = it.map(|(g, e, _)| (g, e)).unzip();
-                    (geo, exact, Vec::new())
-                }
+                    .map(|(i, s)| with_profile!(profile, |pr| resolve_one(pr, i, s, params)))
+                    .unzip()
             }
         };
 
@@ -355,7 +399,7 @@ impl Grid {
             let g = &geo[t];
             (g.x, g.y, g.base, exact_in[t])
         };
-        let (xs, ys, hs, exact, vel) = match exec {
+        let (xs, ys, hs, exact) = match exec {
             Exec::Sequential => {
                 let (mut xs, mut ys, mut hs) = (Vec::with_capacity(m), Vec::with_capacity(m), Vec::with_capacity(m));
                 let mut exact = Vec::with_capacity(m);
@@ -366,8 +410,7 @@ impl Grid {
                     hs.push(h);
                     exact.push(e);
                 }
-                let vel = if directional { order.iter().map(|&t| vel_in[t]).collect() } else { Vec::new() };
-                (xs, ys, hs, exact, vel)
+                (xs, ys, hs, exact)
             }
             #[cfg(feature = "sim")]
             Exec::Parallel => {
@@ -379,44 +422,22 @@ impl Grid {
                         (x, (y, (h, e)))
                     })
                     .unzip();
-                let vel = if directional { order.par_iter().map(|&t| vel_in[t]).collect() } else { Vec::new() };
-                (xs, ys, hs, exact, vel)
+                (xs, ys, hs, exact)
             }
         };
-        Some(Grid { xs, ys, hs, exact, vel, start, nx, ny, x0, y0, w, hgt, h_max, slack })
-    }
-
-    /// [`Grid::search_rows`] for `profile`.
-    #[inline(always)]
-    fn search_rows_for(
-        &self,
-        profile: Profile,
-        rows: core::ops::Range<usize>,
-        block: &mut [u8; BLOCK],
-        f: &mut impl FnMut(Conflict),
-    ) {
-        if profile.uses_direction() {
-            self.search_rows::<true>(rows, block, f)
-        } else {
-            self.search_rows::<false>(rows, block, f)
-        }
+        Some(Grid { xs, ys, hs, exact, start, nx, ny, x0, y0, w, hgt, h_max, slack })
     }
 
     /// Every conflicting pair whose lower-ordered aircraft lies in cell rows
     /// `rows`, in grid order.
     #[inline(always)]
-    fn search_rows<const DIRECTIONAL: bool>(
-        &self,
-        rows: core::ops::Range<usize>,
-        block: &mut [u8; BLOCK],
-        f: &mut impl FnMut(Conflict),
-    ) {
-        let Grid { xs, ys, hs, exact, vel, start, nx, ny, x0, y0, w, hgt, h_max, slack } = self;
+    fn search_rows(&self, rows: core::ops::Range<usize>, block: &mut [u8; BLOCK], f: &mut impl FnMut(Conflict)) {
+        let Grid { xs, ys, hs, exact, start, nx, ny, x0, y0, w, hgt, h_max, slack } = self;
         let (nx, ny, x0, y0, w, hgt, h_max, slack) = (*nx, *ny, *x0, *y0, *w, *hgt, *h_max, *slack);
         // Slices by value in the closures below (`move`): their lengths stay
         // in registers instead of being reloaded after each call of `f`.
         let (xs, ys, hs): (&[f64], &[f64], &[f64]) = (xs, ys, hs);
-        let (exact, vel): (&[Exact], &[Vel]) = (exact, vel);
+        let exact: &[Exact<V>] = exact;
         let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
         let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
 
@@ -431,10 +452,10 @@ impl Grid {
             let interval = if eq.interval > ep.interval { eq.interval } else { ep.interval };
             let static_m = (ep.airframe + eq.airframe) * 0.5 + (ep.localization + eq.localization);
             // Candidate 3 with both velocities known (a known one is not NaN).
-            // A constant parameter, not a captured flag: the closures are
-            // compiled once per value of it, each without the other's branch.
-            let (vp, vq) = if DIRECTIONAL { (vel[p], vel[q]) } else { (NO_VEL, NO_VEL) };
-            let r = if DIRECTIONAL && !vp[0].is_nan() && !vq[0].is_nan() {
+            // A constant of the type, not a captured flag: the closures are
+            // compiled once per slot type, each without the other's branch.
+            let (vp, vq) = (ep.vel.get(), eq.vel.get());
+            let r = if V::DIRECTIONAL && !vp[0].is_nan() && !vq[0].is_nan() {
                 // `closing_speed`: swapping the two aircraft negates both
                 // differences, so every product, and the result, is the same.
                 let dvx = vq[0] - vp[0];
