@@ -486,73 +486,76 @@ impl<V: VelSlot> Grid<V> {
             }
         };
 
-        // The pre-filter `d² ≤ (h_p + h_q)²` over a run of candidates `lo..hi`,
-        // branch-free into a block of indices; then the exact test for those.
-        let mut run = move |p: usize, lo: usize, hi: usize| {
-            let (xp, yp, hp) = (xs[p], ys[p], hs[p]);
-            let mut lo = lo;
-            while lo < hi {
-                let end = hi.min(lo + BLOCK);
-                let mut k = 0usize;
-                let (xr, yr, hr) = (&xs[lo..end], &ys[lo..end], &hs[lo..end]);
-                let (xc, yc, hc) = (xr.chunks_exact(4), yr.chunks_exact(4), hr.chunks_exact(4));
-                let (xt, yt, ht) = (xc.remainder(), yc.remainder(), hc.remainder());
-                // Offsets from `lo` are below BLOCK = 256: one byte each.
-                let mut base = 0u8;
-                for ((xc, yc), hc) in xc.zip(yc).zip(hc) {
-                    let mut m = [false; 4];
-                    for l in 0..4 {
-                        let dx = xc[l] - xp;
-                        let dy = yc[l] - yp;
-                        let s = hp + hc[l];
-                        m[l] = dx * dx + dy * dy <= s * s;
-                    }
-                    // Most chunks hold no candidate: skip the four stores.
-                    if m != [false; 4] {
-                        for (l, &b) in m.iter().enumerate() {
-                            block[k % BLOCK] = base.wrapping_add(l as u8);
-                            k += usize::from(b);
-                        }
-                    }
-                    base = base.wrapping_add(4);
-                }
-                for (l, ((&x, &y), &h)) in xt.iter().zip(yt).zip(ht).enumerate() {
-                    let dx = x - xp;
-                    let dy = y - yp;
-                    let s = hp + h;
-                    block[k % BLOCK] = base.wrapping_add(l as u8);
-                    k += usize::from(dx * dx + dy * dy <= s * s);
-                }
-                for &off in &block[..k] {
-                    test(p, lo + usize::from(off));
-                }
-                lo = end;
-            }
-        };
-
         for iy in rows {
             for id in iy * nx..(iy + 1) * nx {
                 for p in start[id]..start[id + 1] {
                     // Aircraft p only needs to look as far as `h_p + max h`.
                     let (xp, yp, rp) = (xs[p], ys[p], (hs[p] + h_max) * (1.0 + 1e-12) + slack);
                     let (c_lo, c_hi) = (col(xp - rp), col(xp + rp));
-                    // The rest of the own cell and the cells to its right: one run.
-                    run(p, p + 1, start[iy * nx + c_hi + 1]);
-                    // The rows above, each cut to the chord of the disc of
-                    // radius `rp` at its lower edge: one run each.
-                    for r in (iy + 1)..=row(yp + rp) {
-                        let gap = (y0 + r as f64 * hgt) - yp - slack;
-                        let (a, b) = if gap > 0.0 {
-                            if gap >= rp {
-                                break;
-                            }
-                            // (r - g)(r + g): no overflow to ∞ - ∞; an infinite chord is every column.
-                            let e = libm::sqrt((rp - gap) * (rp + gap)) * (1.0 + 1e-12) + slack;
-                            (col(xp - e), col(xp + e))
+                    // Row `iy`: the rest of the own cell and the cells to its
+                    // right, one run. The rows above, each cut to the chord of
+                    // the disc of radius `rp` at its lower edge: one run each.
+                    // One loop for both, so the run's code is written (and
+                    // compiled) once, in line.
+                    for r in iy..=row(yp + rp).max(iy) {
+                        let (lo, hi) = if r == iy {
+                            (p + 1, start[iy * nx + c_hi + 1])
                         } else {
-                            (c_lo, c_hi)
+                            let gap = (y0 + r as f64 * hgt) - yp - slack;
+                            let (a, b) = if gap > 0.0 {
+                                if gap >= rp {
+                                    break;
+                                }
+                                // (r - g)(r + g): no overflow to ∞ - ∞; an infinite chord is every column.
+                                let e = libm::sqrt((rp - gap) * (rp + gap)) * (1.0 + 1e-12) + slack;
+                                (col(xp - e), col(xp + e))
+                            } else {
+                                (c_lo, c_hi)
+                            };
+                            (start[r * nx + a], start[r * nx + b + 1])
                         };
-                        run(p, start[r * nx + a], start[r * nx + b + 1]);
+                        // The pre-filter `d² ≤ (h_p + h_q)²` over the run
+                        // `lo..hi`, branch-free into a block of indices; then
+                        // the exact test for those.
+                        let hp = hs[p];
+                        let mut lo = lo;
+                        while lo < hi {
+                            let end = hi.min(lo + BLOCK);
+                            let mut k = 0usize;
+                            let (xr, yr, hr) = (&xs[lo..end], &ys[lo..end], &hs[lo..end]);
+                            let (xc, yc, hc) = (xr.chunks_exact(4), yr.chunks_exact(4), hr.chunks_exact(4));
+                            let (xt, yt, ht) = (xc.remainder(), yc.remainder(), hc.remainder());
+                            // Offsets from `lo` are below BLOCK = 256: one byte each.
+                            let mut base = 0u8;
+                            for ((xc, yc), hc) in xc.zip(yc).zip(hc) {
+                                let mut m = [false; 4];
+                                for l in 0..4 {
+                                    let dx = xc[l] - xp;
+                                    let dy = yc[l] - yp;
+                                    let s = hp + hc[l];
+                                    m[l] = dx * dx + dy * dy <= s * s;
+                                }
+                                // Most chunks hold no candidate: skip the four stores.
+                                if m != [false; 4] {
+                                    for (l, &b) in m.iter().enumerate() {
+                                        block[k % BLOCK] = base.wrapping_add(l as u8);
+                                        k += usize::from(b);
+                                    }
+                                }
+                                base = base.wrapping_add(4);
+                            }
+                            for (l, ((&x, &y), &h)) in xt.iter().zip(yt).zip(ht).enumerate() {
+                                let dx = x - xp;
+                                let dy = y - yp;
+                                let s = hp + h;
+                                block[k % BLOCK] = base.wrapping_add(l as u8);
+                                k += usize::from(dx * dx + dy * dy <= s * s);
+                            }
+                            for &off in &block[..k] {
+                                test(p, lo + usize::from(off));
+                            }
+                            lo = end;
+                        }
                     }
                 }
             }
