@@ -436,8 +436,10 @@ impl<V: VelSlot> Grid<V> {
         let (nx, ny, x0, y0, w, hgt, h_max, slack) = (*nx, *ny, *x0, *y0, *w, *hgt, *h_max, *slack);
         // Slices by value in the closures below (`move`): their lengths stay
         // in registers instead of being reloaded after each call of `f`.
-        let (xs, ys, hs): (&[f64], &[f64], &[f64]) = (xs, ys, hs);
-        let exact: &[Exact<V>] = exact;
+        // All cut to one length, so that one bounds check covers them all.
+        let n = xs.len();
+        let (xs, ys, hs): (&[f64], &[f64], &[f64]) = (xs, &ys[..n], &hs[..n]);
+        let exact: &[Exact<V>] = &exact[..n];
         let col = |x: f64| (((x - x0) / w) as usize).min(nx - 1);
         let row = |y: f64| (((y - y0) / hgt) as usize).min(ny - 1);
 
