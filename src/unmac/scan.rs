@@ -328,27 +328,41 @@ impl<V: VelSlot> Grid<V> {
             }
         };
 
-        // The fleet's largest interval and bounding box, over the eligible.
-        let (mut m, mut dt_max) = (0usize, 0.0f64);
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for g in geo.iter().filter(|g| !g.x.is_nan()) {
-            m += 1;
-            dt_max = dt_max.max(g.interval);
-            x0 = x0.min(g.x);
-            x1 = x1.max(g.x);
-            y0 = y0.min(g.y);
-            y1 = y1.max(g.y);
-        }
+        // The fleet's largest interval and bounding box, over the eligible
+        // (maxima and minima: the same in any order, so also in parallel).
+        type Extent = (usize, f64, f64, f64, f64, f64);
+        const NONE: Extent = (0, 0.0, f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        let add = |(m, dt, x0, x1, y0, y1): Extent, g: &Geo| {
+            (m + 1, dt.max(g.interval), x0.min(g.x), x1.max(g.x), y0.min(g.y), y1.max(g.y))
+        };
+        let (m, dt_max, x0, x1, y0, y1) = match exec {
+            Exec::Sequential => geo.iter().filter(|g| !g.x.is_nan()).fold(NONE, add),
+            #[cfg(feature = "sim")]
+            Exec::Parallel => {
+                use rayon::prelude::*;
+                let merge = |a: Extent, b: Extent| {
+                    (a.0 + b.0, a.1.max(b.1), a.2.min(b.2), a.3.max(b.3), a.4.min(b.4), a.5.max(b.5))
+                };
+                geo.par_iter().filter(|g| !g.x.is_nan()).fold(|| NONE, add).reduce(|| NONE, merge)
+            }
+        };
         if m < 2 {
             return None;
         }
         // Per-aircraft reach `h = d/2 + ε + V̂·Δt_max` (V̂ = speed, or |v| when
         // larger): every pair radius is at most `h_i + h_j`. Stored in `base`.
-        let mut h_max = 0.0f64;
-        for g in geo.iter_mut().filter(|g| !g.x.is_nan()) {
+        let reach = |g: &mut Geo| {
             g.base = (g.base + g.speed_bound * dt_max) * REACH_SLACK + REACH_FLOOR;
-            h_max = h_max.max(g.base);
-        }
+            g.base
+        };
+        let h_max = match exec {
+            Exec::Sequential => geo.iter_mut().filter(|g| !g.x.is_nan()).map(reach).fold(0.0f64, f64::max),
+            #[cfg(feature = "sim")]
+            Exec::Parallel => {
+                use rayon::prelude::*;
+                geo.par_iter_mut().filter(|g| !g.x.is_nan()).map(reach).reduce(|| 0.0f64, f64::max)
+            }
+        };
         let (ex, ey) = (x1 - x0, y1 - y0);
         let mag = x0.abs().max(x1.abs()).max(y0.abs()).max(y1.abs());
         // Slack for rounding in the coordinates and the cell index.
