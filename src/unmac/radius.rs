@@ -41,6 +41,7 @@ macro_rules! with_profile {
         }
     };
 }
+#[cfg(feature = "alloc")] // the scan's only other user
 pub(crate) use with_profile;
 
 /// Which information the radius may use.
