@@ -30,7 +30,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use super::params::Parameters;
-use super::radius::{AircraftTerms, Profile, distance_m, pair_radius, with_profile};
+use super::radius::{AircraftTerms, Profile, distance_m, line_of_sight_speed, pair_radius, with_profile};
 use super::state::AircraftState;
 
 /// One conflicting pair, `i < j` (indices into the input slice).
@@ -482,7 +482,7 @@ impl<V: VelSlot> Grid<V> {
                     // so the mobility term is exactly 0 (no root, no division).
                     static_m + 0.0
                 } else {
-                    let s = if d2 > 0.0 { -dot / libm::sqrt(d2) } else { libm::sqrt(dvx * dvx + dvy * dvy) };
+                    let s = if d2 > 0.0 { line_of_sight_speed(dot, d2) } else { libm::sqrt(dvx * dvx + dvy * dvy) };
                     if (-f64::MAX..=f64::MAX).contains(&s) {
                         static_m + (if s > 0.0 { s } else { 0.0 }) * interval
                     } else {
