@@ -125,10 +125,9 @@ impl core::fmt::Debug for ReservedMessage {
     }
 }
 
-/// Which [`Message`] variant 25 bytes decode to: the one place where every
-/// type's decoding rules are applied. The variants' values are then built
-/// without a check ([`Message::from_checked`]); a pack keeps the kind of
-/// each slot beside its bytes.
+/// Which [`Message`] variant 25 bytes decode to ([`Message::decode`]'s
+/// rules). A pack keeps the kind of each slot beside its bytes and builds
+/// the value when read, without a second check ([`Message::from_checked`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub(crate) enum Kind {
     BasicId,
@@ -143,24 +142,59 @@ pub(crate) enum Kind {
 
 impl Kind {
     /// Checks `bytes` as [`Message::decode`] does and says which variant
-    /// they are: only an Authentication page 0 (`decodeAuthMessage`'s
-    /// limits), a marked extension with a bad body (spec/extension.md) and
-    /// a nested pack are refused; every other type keeps every value.
+    /// they are.
     #[inline(always)]
     pub(crate) fn of(bytes: &Bytes) -> Result<Self, DecodeError> {
-        match bytes[0] >> 4 {
-            0x0 => Ok(Self::BasicId),
-            0x1 => Ok(Self::Location),
-            0x2 => Authentication::check_page(bytes).map(|()| Self::Authentication),
-            0x3 | 0xE if Extension::is_marked(bytes) => Extension::check_body(bytes).map(|()| Self::Extension),
-            0x3 => Ok(Self::SelfId),
-            0x4 => Ok(Self::System),
-            0x5 => Ok(Self::OperatorId),
-            0xF => Err(DecodeError::UnknownType { message_type: 0xF }),
-            _ => Ok(Self::Reserved),
-        }
+        by_kind!(bytes, |kind| kind)
     }
 }
+
+/// The decoding rules of every type, once: in each arm, `$then` is
+/// evaluated with `$kind` bound to that arm's (constant) [`Kind`], so each
+/// use compiles to arms specialised to their variant. Only an
+/// Authentication page 0 (`decodeAuthMessage`'s limits), a marked extension
+/// with a bad body (spec/extension.md) and a nested pack are refused; every
+/// other type keeps every value.
+macro_rules! by_kind {
+    ($bytes:ident, |$kind:ident| $then:expr) => {
+        match $bytes[0] >> 4 {
+            0x0 => Ok({
+                let $kind = Kind::BasicId;
+                $then
+            }),
+            0x1 => Ok({
+                let $kind = Kind::Location;
+                $then
+            }),
+            0x2 => Authentication::check_page($bytes).map(|()| {
+                let $kind = Kind::Authentication;
+                $then
+            }),
+            0x3 | 0xE if Extension::is_marked($bytes) => Extension::check_body($bytes).map(|()| {
+                let $kind = Kind::Extension;
+                $then
+            }),
+            0x3 => Ok({
+                let $kind = Kind::SelfId;
+                $then
+            }),
+            0x4 => Ok({
+                let $kind = Kind::System;
+                $then
+            }),
+            0x5 => Ok({
+                let $kind = Kind::OperatorId;
+                $then
+            }),
+            0xF => Err(DecodeError::UnknownType { message_type: 0xF }),
+            _ => Ok({
+                let $kind = Kind::Reserved;
+                $then
+            }),
+        }
+    };
+}
+use by_kind;
 
 /// Any single 25-byte message.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -186,9 +220,11 @@ pub enum Message {
 impl Message {
     /// Decodes one message. A message pack (type 0xF) is refused with
     /// `UnknownType { message_type: 0xF }`: use [`decode`] or [`MessagePack`].
-    #[inline]
+    #[inline(always)]
     pub fn decode(bytes: &Bytes) -> Result<Self, DecodeError> {
-        Kind::of(bytes).map(|kind| Self::from_checked(kind, bytes))
+        // Each arm builds its own variant: a decode that first settled on a
+        // `Kind` and then built the value from it took about 4× as long.
+        by_kind!(bytes, |kind| Self::from_checked(kind, bytes))
     }
 
     /// The message of bytes that [`Kind::of`] classified as `kind`.
