@@ -516,13 +516,12 @@ impl Aircraft {
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
         slot: usize,
-        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
         let entry = latest.get_mut(slot)?;
         let received = entry.insert(received);
         match &received.message {
-            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, bytes, *received),
+            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, *received),
             Message::Authentication(auth) => {
                 Self::file_auth_page(auth_pages, auth, received.time);
                 None
@@ -531,11 +530,9 @@ impl Aircraft {
         }
     }
 
-    /// `bytes` are `basic_id`'s wire image as received.
     fn file_basic_id(
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
         basic_id: &BasicId,
-        bytes: &[u8; MESSAGE_SIZE],
         received: Received,
     ) -> Option<UasKey> {
         let id_type = basic_id.id_type().code();
@@ -554,7 +551,7 @@ impl Aircraft {
             // repeating its ID, the usual case): nothing new, and no key to
             // build and compare.
             Some(Received { message: Message::BasicId(b), .. })
-                if b.id_type().code() == id_type && b.as_bytes().get(UAS_ID) == bytes.get(UAS_ID) =>
+                if b.id_type().code() == id_type && b.as_bytes().get(UAS_ID) == basic_id.as_bytes().get(UAS_ID) =>
             {
                 *entry = Some(received);
                 return None;
@@ -896,7 +893,7 @@ impl Tracker {
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if Aircraft::file(latest, basic_ids, auth_pages, slot, bytes, received).is_some() {
+            if Aircraft::file(latest, basic_ids, auth_pages, slot, received).is_some() {
                 new_keys |= 1 << position;
             }
             messages += 1;
