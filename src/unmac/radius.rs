@@ -580,81 +580,6 @@ pub(crate) mod tests {
             })
     }
 
-    /// The resolution as first written (before the integer fast paths of
-    /// `valid`): the reference the optimised [`AircraftTerms::resolve`] must
-    /// equal bit for bit.
-    fn resolve_reference(profile: Profile, state: &AircraftState, params: &Parameters) -> AircraftTerms {
-        fn valid(v: f64) -> Option<f64> {
-            if v.is_finite() && v >= 0.0 { Some(if v > INPUT_SATURATION { INPUT_SATURATION } else { v }) } else { None }
-        }
-        let bound_af = params.airframe_bound_m;
-        let given_af =
-            state.airframe.and_then(|a| valid(a.value.size_m).map(|s| (s, a.source, a.value.is_upper_bound)));
-        let (airframe_m, af_src, af_ub) = match profile {
-            Profile::Mac | Profile::Candidate2 | Profile::Candidate3 => {
-                given_af.unwrap_or((bound_af, Source::Fallback, true))
-            }
-            Profile::RemoteId | Profile::RemoteIdAccuracy | Profile::Candidate1 => match given_af {
-                Some(g) if g.0 > bound_af => g,
-                _ => (bound_af, Source::Bound, true),
-            },
-        };
-        let bound_loc = params.localization_bound_m;
-        let (localization_m, loc_src) = match profile {
-            Profile::Mac => (0.0, Source::Unused),
-            Profile::RemoteId => (bound_loc, Source::Bound),
-            Profile::RemoteIdAccuracy => state
-                .accuracy_bound_m
-                .and_then(|a| valid(a.value).map(|v| (v, a.source)))
-                .unwrap_or((bound_loc, Source::Fallback)),
-            Profile::Candidate1 | Profile::Candidate2 | Profile::Candidate3 => state
-                .sigma_h_m
-                .and_then(|s| valid(s.value).map(|v| (params.confidence_factor * v, s.source)))
-                .unwrap_or((bound_loc, Source::Fallback)),
-        };
-        let (speed_mps, speed_src, interval_s, interval_src) = if profile == Profile::Mac {
-            (0.0, Source::Unused, 0.0, Source::Unused)
-        } else {
-            let (v, vs) = state
-                .speed_mps
-                .and_then(|s| valid(s.value).map(|v| (v, s.source)))
-                .unwrap_or((params.max_speed_mps, Source::Fallback));
-            let (dt, ds) = state
-                .interval_s
-                .and_then(|i| valid(i.value).filter(|&v| v > 0.0).map(|v| (v, i.source)))
-                .unwrap_or((params.default_interval_s, Source::Fallback));
-            (v, vs, dt, ds)
-        };
-        let (velocity, vel_src) = match state.velocity {
-            Some(v) if profile.uses_direction() && v.value.is_finite() => {
-                (Some([clamp_component(v.value.east_mps), clamp_component(v.value.north_mps)]), v.source)
-            }
-            _ => (None, Source::Unused),
-        };
-        let p = state.position.value;
-        AircraftTerms {
-            airframe_m,
-            localization_m,
-            speed_mps,
-            interval_s,
-            velocity,
-            position: [p.east_m, p.north_m],
-            airframe_is_upper_bound: af_ub,
-            sources: [af_src, loc_src, speed_src, vel_src, interval_src],
-        }
-    }
-
-    /// Every number of `t` as bits (so that -0.0 and 0.0 differ), with the flags and sources.
-    fn terms_bits(t: &AircraftTerms) -> ([u64; 6], Option<[u64; 2]>, bool, [Source; 5]) {
-        let b = |v: f64| v.to_bits();
-        (
-            [b(t.airframe_m), b(t.localization_m), b(t.speed_mps), b(t.interval_s), b(t.position[0]), b(t.position[1])],
-            t.velocity.map(|[e, n]| [b(e), b(n)]),
-            t.airframe_is_upper_bound,
-            t.sources,
-        )
-    }
-
     /// Values at and around the edges of the fast paths: ±0, subnormals,
     /// the saturation and its neighbours, ∞, NaN of either sign.
     fn edge_f64() -> impl Strategy<Value = f64> {
@@ -679,27 +604,27 @@ pub(crate) mod tests {
         ]
     }
 
-    /// A state whose every input is present and drawn from [`edge_f64`].
-    fn edge_state() -> impl Strategy<Value = AircraftState> {
-        (prop::array::uniform8(edge_f64()), any::<bool>()).prop_map(|(v, ub)| {
-            AircraftState::at(v[7], -v[7], Source::Truth)
-                .with_speed(v[0], Source::Location)
-                .with_velocity(v[1], v[2], Source::Location)
-                .with_airframe(v[3], ub, Source::Extension)
-                .with_sigma_h(v[4], Source::Extension)
-                .with_accuracy_bound(v[5], Source::Location)
-                .with_interval(v[6], Source::Observed)
-        })
+    /// Validation as first written, before the integer fast paths: what
+    /// `valid`, `valid_positive` and `valid_velocity` must equal bit for bit
+    /// (they are all that changed in the resolution).
+    fn valid_reference(v: f64) -> Option<f64> {
+        if v.is_finite() && v >= 0.0 { Some(if v > INPUT_SATURATION { INPUT_SATURATION } else { v }) } else { None }
+    }
+
+    fn velocity_reference(e: f64, n: f64) -> Option<[f64; 2]> {
+        (e.is_finite() && n.is_finite()).then(|| [clamp_component(e), clamp_component(n)])
     }
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(2000))]
 
         #[test]
-        fn resolve_equals_reference(a in prop_oneof![any_state(), edge_state()]) {
-            for p in Profile::ALL {
-                prop_assert_eq!(terms_bits(&AircraftTerms::resolve(p, &a, &P)), terms_bits(&resolve_reference(p, &a, &P)), "{:?}", p);
-            }
+        fn validation_equals_reference(v in edge_f64(), w in edge_f64()) {
+            let bits = |o: Option<f64>| o.map(f64::to_bits);
+            prop_assert_eq!(bits(valid(v)), bits(valid_reference(v)));
+            prop_assert_eq!(bits(valid_positive(v)), bits(valid_reference(v).filter(|&v| v > 0.0)));
+            let bits2 = |o: Option<[f64; 2]>| o.map(|[e, n]| [e.to_bits(), n.to_bits()]);
+            prop_assert_eq!(bits2(valid_velocity(v, w)), bits2(velocity_reference(v, w)));
         }
 
         #[test]
