@@ -404,16 +404,16 @@ fn classify(messages: &[Bytes], mode: PackMode, kinds: &mut [Option<Kind>; MAX_M
     Ok(())
 }
 
-/// checkPackContent's rules message by message, in order, so the first
-/// offending index is reported, as by the reference.
+/// [`check_content`] on the slots' type nibbles, for the first offending
+/// index and its reason (as the reference reports them).
 #[cold]
 fn first_offence(messages: &[Bytes]) -> Result<(), DecodeError> {
-    let mut seen = [0u8; 6];
-    for (i, message) in messages.iter().enumerate() {
-        count_type(&mut seen, message[0] >> 4)
-            .map_err(|reason| DecodeError::BadPack { index: Some(i as u8), reason })?;
+    let mut types = [0u8; MAX_MESSAGES];
+    for (t, message) in types.iter_mut().zip(messages) {
+        *t = message[0] >> 4;
     }
-    Ok(())
+    check_content(&types[..messages.len().min(MAX_MESSAGES)])
+        .map_err(|(index, reason)| DecodeError::BadPack { index, reason })
 }
 
 /// `checkPackContent` on the type nibbles of a pack's messages.
