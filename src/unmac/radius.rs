@@ -320,14 +320,11 @@ fn closing_speed(a: &AircraftTerms, b: &AircraftTerms, va: [f64; 2], vb: [f64; 2
 }
 
 /// `-dot / √d2` for `d2 > 0`: the closing speed of a pair `d2 = |Δp|²` apart
-/// whose `Δp · Δv` is `dot`. Written `-(dot / d2) · √d2`, so that the
-/// division and the root, the two slowest operations of the pair radius,
-/// run side by side instead of one waiting for the other (within two
-/// roundings of the one-division form). The scan uses it too: the same
-/// operations, so the same bits.
+/// whose `Δp · Δv` is `dot`. The scan uses it too: the same operations, so
+/// the same bits.
 #[inline(always)]
 pub(crate) fn line_of_sight_speed(dot: f64, d2: f64) -> f64 {
-    -(dot / d2) * libm::sqrt(d2)
+    -dot / libm::sqrt(d2)
 }
 
 /// Combine two resolved aircraft into the pair radius. Symmetric: swapping
