@@ -300,9 +300,9 @@ fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, crate::DecodeError> {
 /// `ridx unmac A B`: the radius per profile for two aircraft, with its
 /// breakdown and whether their current positions violate it.
 pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result<String, String> {
-    use crate::unmac::messages::assemble;
-    use crate::unmac::projection::LocalFrame;
-    use crate::unmac::{Parameters, Profile, distance_m, pair_radius};
+    use crate::evaluation::messages::assemble;
+    use crate::evaluation::projection::LocalFrame;
+    use crate::evaluation::{Parameters, Profile, distance_m, pair_radius};
     let mut params = Parameters::default();
     if let Some(dt) = interval_s {
         if !dt.is_finite() || dt <= 0.0 {

@@ -21,35 +21,29 @@
 #[cfg(feature = "alloc")]
 extern crate alloc;
 
-#[macro_use]
-mod macros;
-
-pub mod auth;
-pub mod basic_id;
-pub mod enums;
-pub mod error;
-pub mod extension;
-pub mod location;
-pub mod message;
-pub mod operator_id;
-pub mod pack;
-pub mod self_id;
-pub mod sizes;
-pub mod system;
-#[cfg(feature = "alloc")]
-pub mod tracker;
-pub mod transport;
-pub mod units;
+pub mod codec;
 #[cfg(feature = "unmac")]
-pub mod unmac;
-pub mod wire;
+pub mod evaluation;
+pub mod receiving;
+pub mod transport;
 
-#[cfg(feature = "capture")]
-pub mod capture;
 #[cfg(feature = "cli")]
 pub mod cli;
+
+// The codec's modules at the crate root, where they have always been.
 #[cfg(feature = "serde")]
-pub mod json;
+pub use codec::json;
+pub use codec::{
+    auth, basic_id, enums, error, extension, location, message, operator_id, pack, self_id, system, units, wire,
+};
+/// The uNMAC evaluator under its earlier name; [`evaluation`] is the same module.
+#[cfg(feature = "unmac")]
+pub use evaluation as unmac;
+#[cfg(feature = "capture")]
+pub use receiving::capture;
+#[cfg(feature = "alloc")]
+pub use receiving::tracker;
+pub use transport::sizes;
 
 pub use auth::{AuthPage, Authentication, FirstPageHeader};
 pub use basic_id::{BasicId, UasId};

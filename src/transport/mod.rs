@@ -54,6 +54,7 @@
 
 pub mod ble;
 pub mod radiotap;
+pub mod sizes;
 pub mod sniffer;
 pub mod wifi;
 

@@ -61,7 +61,7 @@ impl<T> Sourced<T> {
     }
 }
 
-/// Horizontal position in a local metric frame (see [`crate::unmac::projection`]),
+/// Horizontal position in a local metric frame (see [`crate::evaluation::projection`]),
 /// with the geodetic position it was projected from, when known.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Position {
@@ -142,7 +142,7 @@ pub struct AircraftState {
     pub accuracy_bound_m: Option<Sourced<f64>>,
     /// Update/broadcast interval Δt (s).
     pub interval_s: Option<Sourced<f64>>,
-    /// Airborne now. [`crate::unmac::scan`] skips aircraft on the ground.
+    /// Airborne now. [`crate::evaluation::scan`] skips aircraft on the ground.
     pub airborne: bool,
 }
 

@@ -582,8 +582,8 @@ impl<V: VelSlot> Grid<V> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::unmac::radius::tests::any_state;
-    use crate::unmac::state::Source;
+    use crate::evaluation::radius::tests::any_state;
+    use crate::evaluation::state::Source;
     use proptest::prelude::*;
 
     fn sorted(mut v: Vec<Conflict>) -> Vec<(usize, usize, u64, u64)> {

@@ -206,7 +206,7 @@ pub fn evaluate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::unmac::state::Source;
+    use crate::evaluation::state::Source;
     use proptest::prelude::*;
 
     fn track(x: f64, y: f64, vx: f64, vy: f64, t0: f64, t1: f64) -> Track {
@@ -297,8 +297,8 @@ mod tests {
         sa.position.value.north_m = pa[1];
         sb.position.value.east_m = pb[0];
         sb.position.value.north_m = pb[1];
-        let d = crate::unmac::distance_m(&sa, &sb);
-        d - crate::unmac::pair_radius(pr, &sa, &sb, &p).radius_m
+        let d = crate::evaluation::distance_m(&sa, &sb);
+        d - crate::evaluation::pair_radius(pr, &sa, &sb, &p).radius_m
     }
 
     /// Dense time stepping with zooming (the margin is unimodal in t).

@@ -5,9 +5,9 @@
 //! missing is left missing, so the radius falls back to the profile's bound
 //! (`spec/unmac.md`, "Inputs").
 
+use crate::evaluation::projection::LocalFrame;
+use crate::evaluation::state::{AircraftState, Source};
 use crate::extension::{AirframeKind, Extension};
-use crate::unmac::projection::LocalFrame;
-use crate::unmac::state::{AircraftState, Source};
 use crate::{BasicId, Location, Message, Status};
 
 /// Why an extension was or was not used for an aircraft.
@@ -125,7 +125,7 @@ pub fn assemble(messages: &[Message], frame: &LocalFrame, observed_interval_s: O
             }
             let direction = location.direction().degrees().filter(|d| *d <= 360.0);
             if let (true, Some(speed), Some(direction)) = (body.candidate.declares_track(), speed, direction) {
-                let v = crate::unmac::Velocity::from_speed_direction(speed, direction as f64);
+                let v = crate::evaluation::Velocity::from_speed_direction(speed, direction as f64);
                 state = state.with_velocity(v.east_mps, v.north_mps, Source::Location);
             }
         }
@@ -139,10 +139,10 @@ pub fn assemble(messages: &[Message], frame: &LocalFrame, observed_interval_s: O
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::evaluation::{Parameters, Profile, pair_radius};
     use crate::extension::{
         AirframeSize, BroadcastInterval, Candidate, Carriage, ExtensionBody, PositionError, uas_id_check,
     };
-    use crate::unmac::{Parameters, Profile, pair_radius};
     use crate::*;
 
     fn aircraft(lat: f64, candidate: Option<Candidate>, timestamp_offset: u16) -> [Message; 3] {
@@ -205,7 +205,7 @@ mod tests {
         assert!((with.radius_m - (1.2 + 3.0 + 2.0)).abs() < 1e-6, "{with:?}");
         // Without it: 7.5 m bound, 40 m each, 20 m/s × 1 s.
         assert!((without.radius_m - (7.5 + 80.0 + 20.0)).abs() < 1e-6, "{without:?}");
-        let distance = crate::unmac::distance_m(&a, &b);
+        let distance = crate::evaluation::distance_m(&a, &b);
         assert!((distance - 111.25).abs() < 0.5, "{distance}");
     }
 

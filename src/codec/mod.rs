@@ -1,0 +1,24 @@
+//! The codec: the wire helpers, the scaling rules and spec enums, one file per
+//! message type, the message pack and the uNMAC extension.
+//!
+//! Every module here is also reachable at the crate root (`ridx::location`,
+//! `ridx::pack`, …), and so are the types a user starts from.
+
+#[macro_use]
+mod macros;
+
+pub mod auth;
+pub mod basic_id;
+pub mod enums;
+pub mod error;
+pub mod extension;
+#[cfg(feature = "serde")]
+pub mod json;
+pub mod location;
+pub mod message;
+pub mod operator_id;
+pub mod pack;
+pub mod self_id;
+pub mod system;
+pub mod units;
+pub mod wire;

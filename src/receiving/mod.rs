@@ -1,0 +1,10 @@
+//! Receiving: what a receiver keeps across frames. The tracker (feature
+//! `alloc`) files every decoded message under its transmitter and aircraft;
+//! the capture reader (feature `capture`) walks pcap and pcapng files.
+//!
+//! Both are also reachable at the crate root (`ridx::tracker`, `ridx::capture`).
+
+#[cfg(feature = "capture")]
+pub mod capture;
+#[cfg(feature = "alloc")]
+pub mod tracker;
