@@ -27,9 +27,6 @@ pub mod evaluation;
 pub mod receiving;
 pub mod transport;
 
-#[cfg(feature = "cli")]
-pub mod cli;
-
 // The codec's modules at the crate root, where they have always been.
 #[cfg(feature = "serde")]
 pub use codec::json;

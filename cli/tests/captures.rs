@@ -8,8 +8,8 @@
 //!     (`$RIDX_SHARED/captures`, else `../shared/captures` beside the crate;
 //!     skipped when absent) and every `*.pcap` / `*.pcapng` with a
 //!     `*.truth.jsonl` in `$RIDX_CAPTURES`.
-#![cfg(feature = "cli")]
 
+#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use std::borrow::Cow;
@@ -65,7 +65,7 @@ fn temp_dir(name: &str) -> PathBuf {
 /// The library's example messages: Basic ID, Location, Auth page 0,
 /// Self-ID, System, Operator ID.
 fn messages() -> Vec<[u8; 25]> {
-    ridx::cli::examples().into_iter().filter(|(_, b)| b.len() == 25).map(|(_, b)| b.try_into().unwrap()).collect()
+    ridx_cli::examples().into_iter().filter(|(_, b)| b.len() == 25).map(|(_, b)| b.try_into().unwrap()).collect()
 }
 
 fn pack_of(indices: &[usize]) -> Vec<u8> {
@@ -330,7 +330,7 @@ fn check_output(lines: &[Value], packets: &[&Packet], times: &[Option<f64>], wha
             None => assert!(line["time"].is_null(), "{context}"),
         }
         // The message is the payload decoded as `ridx decode` does.
-        let (decoded, _) = ridx::cli::decode_line(&e.hex, false);
+        let (decoded, _) = ridx_cli::decode_line(&e.hex, false);
         assert_eq!(line["message"], serde_json::from_str::<Value>(&decoded).unwrap(), "{context}");
         let bytes = unhex(&e.hex);
         if e.transport == "ble_legacy" {
@@ -524,7 +524,7 @@ fn refused_and_broken_files() {
 fn shared_dir() -> PathBuf {
     match std::env::var_os("RIDX_SHARED") {
         Some(dir) => PathBuf::from(dir),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared"),
     }
 }
 

@@ -1,18 +1,18 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
-use alloc::string::{String, ToString};
-use alloc::vec::Vec;
 use serde_json::{Value, json};
+use std::string::{String, ToString};
+use std::vec::Vec;
 
-use crate::json::{self as j, ErrorJson, MessageJson, MessagePackJson};
-use crate::pack::{MessagePack, PackMode};
-use crate::{EncodeError, Message, Payload, wire::until_nul};
+use ridx::json::{self as j, ErrorJson, MessageJson, MessagePackJson};
+use ridx::pack::{MessagePack, PackMode};
+use ridx::{EncodeError, Message, Payload, wire::until_nul};
 
 /// Example messages the demo decodes: one of each type and a pack, as
 /// (description, bytes), built with the library's constructors.
 pub fn examples() -> Vec<(&'static str, Vec<u8>)> {
-    use crate::*;
+    use ridx::*;
     let basic_id: Message = BasicId::new(
         IdType::SERIAL_NUMBER,
         UaType::HELICOPTER_OR_MULTIROTOR,
@@ -60,7 +60,7 @@ pub fn examples() -> Vec<(&'static str, Vec<u8>)> {
     let operator_id: Message =
         OperatorId::from_text(OperatorIdType::OPERATOR_ID, b"BEL-OP-0042XYZ").expect("fits").into();
     let pack = MessagePack::new(&[basic_id, location, system, operator_id]).expect("a valid pack");
-    alloc::vec![
+    std::vec![
         ("Basic ID", basic_id.encode().to_vec()),
         ("Location", location.encode().to_vec()),
         ("Authentication page 0", auth.encode().to_vec()),
@@ -98,10 +98,10 @@ pub fn decode_line(line: &str, strict: bool) -> (String, bool) {
 }
 
 /// A message, or a pack decoded in `mode`.
-fn decode_payload(bytes: &[u8], mode: PackMode) -> Result<Payload, crate::DecodeError> {
+fn decode_payload(bytes: &[u8], mode: PackMode) -> Result<Payload, ridx::DecodeError> {
     match bytes.first() {
         Some(b) if b >> 4 == 0xF => MessagePack::decode(bytes, mode).map(Payload::Pack),
-        _ => crate::decode(bytes),
+        _ => ridx::decode(bytes),
     }
 }
 
@@ -109,7 +109,7 @@ fn decode_payload(bytes: &[u8], mode: PackMode) -> Result<Payload, crate::Decode
 enum Failure {
     Json(String),
     Encode(EncodeError),
-    Decode(crate::DecodeError),
+    Decode(ridx::DecodeError),
 }
 
 impl From<EncodeError> for Failure {
@@ -157,7 +157,7 @@ fn single(v: &Value) -> Result<Message, Failure> {
             "operator_id" => Message::OperatorId((&view::<j::OperatorIdJson>(v)?).try_into()?),
             "unmac_extension" => Message::Extension((&view::<j::ExtensionJson>(v)?).try_into()?),
             "message_pack" => return Err(Failure::Json("a message pack cannot be nested".into())),
-            other => return Err(Failure::Json(alloc::format!("unknown message_type {other:?}"))),
+            other => return Err(Failure::Json(std::format!("unknown message_type {other:?}"))),
         },
         Value::Number(_) => Message::Reserved((&view::<j::ReservedJson>(v)?).try_into()?),
         _ => return Err(Failure::Json("message_type must be a name or an integer".into())),
@@ -171,10 +171,10 @@ fn encode_value(v: &Value, strict: bool) -> Result<Vec<u8>, Failure> {
     let entries =
         v.get("messages").and_then(Value::as_array).ok_or_else(|| Failure::Json("missing field `messages`".into()))?;
     let version = match v.get("protocol_version") {
-        None => crate::ProtocolVersion::default(),
-        Some(p) => crate::ProtocolVersion::try_from_i64(p.as_i64().unwrap_or(-1))?,
+        None => ridx::ProtocolVersion::default(),
+        Some(p) => ridx::ProtocolVersion::try_from_i64(p.as_i64().unwrap_or(-1))?,
     };
-    let mut bytes = alloc::vec![0xF0 | version.code(), crate::MESSAGE_SIZE as u8, entries.len().min(255) as u8];
+    let mut bytes = std::vec![0xF0 | version.code(), ridx::MESSAGE_SIZE as u8, entries.len().min(255) as u8];
     for entry in entries {
         // An entry that did not decode is given back by its bytes.
         if let (Some(_), Some(hex)) = (entry.get("error"), entry.get("hex").and_then(Value::as_str)) {
@@ -189,7 +189,7 @@ fn encode_value(v: &Value, strict: bool) -> Result<Vec<u8>, Failure> {
     if entries.is_empty() {
         return Err(Failure::Encode(EncodeError::BadPack {
             index: None,
-            reason: crate::PackError::MessageCount { count: 0 },
+            reason: ridx::PackError::MessageCount { count: 0 },
         }));
     }
     MessagePack::decode(&bytes, mode).map_err(Failure::Decode)?;
@@ -215,17 +215,17 @@ pub fn text(bytes: &[u8]) -> String {
 /// `ridx sizes`: the payload and air-time budget of every transport and
 /// format at each Δt, as a text table or JSON.
 pub fn sizes(intervals_s: &[f64], as_json: bool) -> Result<String, String> {
-    use crate::sizes::{Format, Technology, Transport, budget, sustains};
+    use ridx::sizes::{Format, Technology, Transport, budget, sustains};
     for &dt in intervals_s {
         if !dt.is_finite() || dt <= 0.0 {
-            return Err(alloc::format!("--interval {dt}: must be a positive number of seconds"));
+            return Err(std::format!("--interval {dt}: must be a positive number of seconds"));
         }
     }
     if !as_json {
-        let mut out = crate::sizes::sizes_table(intervals_s);
+        let mut out = ridx::sizes::sizes_table(intervals_s);
         out.push('\n');
         out.push_str("Which of the paper's technologies sustain each interval (Candidate 1-3 message set):\n");
-        out.push_str(&crate::sizes::technologies_table(Format::Candidate2, intervals_s));
+        out.push_str(&ridx::sizes::technologies_table(Format::Candidate2, intervals_s));
         return Ok(out);
     }
     let mut budgets = Vec::new();
@@ -263,36 +263,36 @@ pub fn sizes(intervals_s: &[f64], as_json: bool) -> Result<String, String> {
 pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
     let path = std::path::Path::new(argument);
     if path.is_file() {
-        let text = std::fs::read_to_string(path).map_err(|e| alloc::format!("{argument}: {e}"))?;
+        let text = std::fs::read_to_string(path).map_err(|e| std::format!("{argument}: {e}"))?;
         let values: Vec<Value> = match serde_json::from_str::<Value>(&text) {
             Ok(Value::Array(items)) => items,
-            Ok(v) => alloc::vec![v],
+            Ok(v) => std::vec![v],
             Err(_) => text
                 .lines()
                 .filter(|l| !l.trim().is_empty())
                 .map(serde_json::from_str)
                 .collect::<Result<_, _>>()
-                .map_err(|e| alloc::format!("{argument}: {e}"))?,
+                .map_err(|e| std::format!("{argument}: {e}"))?,
         };
         let mut messages = Vec::new();
         for v in values {
             let bytes =
-                encode_value(&v, false).map_err(|f| alloc::format!("{argument}: {}", failure_json(&f).message))?;
-            messages.extend(messages_of(&bytes).map_err(|e| alloc::format!("{argument}: {e}"))?);
+                encode_value(&v, false).map_err(|f| std::format!("{argument}: {}", failure_json(&f).message))?;
+            messages.extend(messages_of(&bytes).map_err(|e| std::format!("{argument}: {e}"))?);
         }
         return Ok(messages);
     }
     let mut messages = Vec::new();
     for part in argument.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let bytes = j::parse_hex(part).ok_or_else(|| alloc::format!("{part:?} is neither a file nor hex"))?;
-        messages.extend(messages_of(&bytes).map_err(|e| alloc::format!("{part}: {e}"))?);
+        let bytes = j::parse_hex(part).ok_or_else(|| std::format!("{part:?} is neither a file nor hex"))?;
+        messages.extend(messages_of(&bytes).map_err(|e| std::format!("{part}: {e}"))?);
     }
     Ok(messages)
 }
 
-fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, crate::DecodeError> {
-    Ok(match crate::decode(bytes)? {
-        Payload::Message(m) => alloc::vec![m],
+fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, ridx::DecodeError> {
+    Ok(match ridx::decode(bytes)? {
+        Payload::Message(m) => std::vec![m],
         Payload::Pack(p) => p.messages().collect(),
     })
 }
@@ -300,13 +300,13 @@ fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, crate::DecodeError> {
 /// `ridx unmac A B`: the radius per profile for two aircraft, with its
 /// breakdown and whether their current positions violate it.
 pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result<String, String> {
-    use crate::evaluation::messages::assemble;
-    use crate::evaluation::projection::LocalFrame;
-    use crate::evaluation::{Parameters, Profile, distance_m, pair_radius};
+    use ridx::evaluation::messages::assemble;
+    use ridx::evaluation::projection::LocalFrame;
+    use ridx::evaluation::{Parameters, Profile, distance_m, pair_radius};
     let mut params = Parameters::default();
     if let Some(dt) = interval_s {
         if !dt.is_finite() || dt <= 0.0 {
-            return Err(alloc::format!("--interval {dt}: must be a positive number of seconds"));
+            return Err(std::format!("--interval {dt}: must be a positive number of seconds"));
         }
         params.default_interval_s = dt;
     }
@@ -382,7 +382,7 @@ pub fn payload_value_json(payload: &[u8]) -> String {
 /// `aa:bb:cc:dd:ee:ff`.
 pub fn address_text(address: &[u8; 6]) -> String {
     let [a, b, c, d, e, f] = address;
-    alloc::format!("{a:02x}:{b:02x}:{c:02x}:{d:02x}:{e:02x}:{f:02x}")
+    std::format!("{a:02x}:{b:02x}:{c:02x}:{d:02x}:{e:02x}:{f:02x}")
 }
 
 fn json_number(value: Option<f64>) -> String {
@@ -392,14 +392,14 @@ fn json_number(value: Option<f64>) -> String {
 /// One line of `ridx capture`: `frame`, `time`, `transport`, `address`,
 /// `counter`, `crc_ok`, `hex`, `message`, in that order. None when the
 /// packet carries no Remote ID.
-pub fn capture_line(packet: &crate::capture::CapturedFrame) -> Option<String> {
+pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
     let frame = packet.remote_id()?;
     let crc_ok = match frame.crc_ok {
         Some(true) => "true",
         Some(false) => "false",
         None => "null",
     };
-    Some(alloc::format!(
+    Some(std::format!(
         r#"{{"frame":{},"time":{},"transport":"{}","address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
         packet.frame,
         json_number(packet.time),
@@ -413,22 +413,22 @@ pub fn capture_line(packet: &crate::capture::CapturedFrame) -> Option<String> {
 }
 
 /// The message types of the summary, with short names for the table.
-const SUMMARY_TYPES: [(crate::MessageType, &str, &str); 6] = [
-    (crate::MessageType::BasicId, "basic_id", "B"),
-    (crate::MessageType::Location, "location", "L"),
-    (crate::MessageType::Authentication, "authentication", "A"),
-    (crate::MessageType::SelfId, "self_id", "S"),
-    (crate::MessageType::System, "system", "Y"),
-    (crate::MessageType::OperatorId, "operator_id", "O"),
+const SUMMARY_TYPES: [(ridx::MessageType, &str, &str); 6] = [
+    (ridx::MessageType::BasicId, "basic_id", "B"),
+    (ridx::MessageType::Location, "location", "L"),
+    (ridx::MessageType::Authentication, "authentication", "A"),
+    (ridx::MessageType::SelfId, "self_id", "S"),
+    (ridx::MessageType::System, "system", "Y"),
+    (ridx::MessageType::OperatorId, "operator_id", "O"),
 ];
 
-fn uas_id_text(basic_id: &crate::BasicId) -> String {
+fn uas_id_text(basic_id: &ridx::BasicId) -> String {
     if basic_id.id_type().is_text() { j::latin1(basic_id.uas_id_text()) } else { j::hex(&basic_id.uas_id().0) }
 }
 
 /// `ridx capture --aircraft --json`: one JSON object per aircraft.
-pub fn aircraft_json(aircraft: &crate::tracker::Aircraft) -> String {
-    use crate::tracker::Received;
+pub fn aircraft_json(aircraft: &ridx::tracker::Aircraft) -> String {
+    use ridx::tracker::Received;
     let basic_ids: Vec<Value> =
         aircraft.basic_ids().map(|(b, _)| json!(MessageJson::from(&Message::BasicId(*b)))).collect();
     let transmitters: Vec<Value> = aircraft
@@ -468,7 +468,7 @@ pub fn aircraft_json(aircraft: &crate::tracker::Aircraft) -> String {
 }
 
 /// `ridx capture --aircraft`: a text table, one row per aircraft.
-pub fn aircraft_table<'a>(aircraft: impl Iterator<Item = &'a crate::tracker::Aircraft>) -> String {
+pub fn aircraft_table<'a>(aircraft: impl Iterator<Item = &'a ridx::tracker::Aircraft>) -> String {
     use core::fmt::Write;
     let mut out = String::new();
     out.push_str("B basic_id, L location, A authentication, S self_id, Y system, O operator_id, X unmac_extension\n");
@@ -487,29 +487,26 @@ pub fn aircraft_table<'a>(aircraft: impl Iterator<Item = &'a crate::tracker::Air
     for a in aircraft {
         let ids: Vec<String> = a.basic_ids().map(|(b, _)| uas_id_text(b)).collect();
         let ids = if ids.is_empty() { "-".into() } else { ids.join(",") };
-        let transmitters: Vec<String> = a
-            .transmitters()
-            .iter()
-            .map(|t| alloc::format!("{} {}", t.transport(), address_text(&t.address())))
-            .collect();
+        let transmitters: Vec<String> =
+            a.transmitters().iter().map(|t| std::format!("{} {}", t.transport(), address_text(&t.address()))).collect();
         let (lat, lon, alt) = match a.location() {
             Some((l, _)) => (
-                alloc::format!("{:.7}", l.latitude().degrees()),
-                alloc::format!("{:.7}", l.longitude().degrees()),
-                l.altitude_geo().metres().map_or("-".into(), |m| alloc::format!("{m:.1}")),
+                std::format!("{:.7}", l.latitude().degrees()),
+                std::format!("{:.7}", l.longitude().degrees()),
+                l.altitude_geo().metres().map_or("-".into(), |m| std::format!("{m:.1}")),
             ),
             None => ("-".into(), "-".into(), "-".into()),
         };
         let mut counts: Vec<String> = SUMMARY_TYPES.iter().map(|(t, _, _)| a.count(*t).to_string()).collect();
         counts.push(a.extension_count().to_string());
-        let ms = |s: Option<f64>| s.map_or("-".into(), |s| alloc::format!("{:.0}", s * 1000.0));
+        let ms = |s: Option<f64>| s.map_or("-".into(), |s| std::format!("{:.0}", s * 1000.0));
         let mut intervals: Vec<String> = SUMMARY_TYPES.iter().map(|(t, _, _)| ms(a.observed_interval(*t))).collect();
         intervals.push(ms(a.observed_extension_interval()));
         let extension = match a.latest_extension().map(|r| &r.message) {
             Some(Message::Extension(e)) => {
                 let b = &e.body();
-                let m = |v: Option<f64>| v.map_or("?".into(), |v| alloc::format!("{v}"));
-                alloc::format!(
+                let m = |v: Option<f64>| v.map_or("?".into(), |v| std::format!("{v}"));
+                std::format!(
                     "candidate {} size {} m, σh {} m, σv {} m, Δt {} s, {}",
                     b.candidate.code(),
                     m(b.airframe_size.map(|s| s.metres())),

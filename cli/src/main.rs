@@ -8,7 +8,7 @@ use std::io::{BufRead, Write};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use ridx::cli;
+use ridx_cli as cli;
 
 #[derive(Parser)]
 #[command(name = "ridx", version, about = "Remote ID (ASTM F3411-22a / ASD-STAN EN 4709-002) codec and tools")]

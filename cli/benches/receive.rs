@@ -25,7 +25,7 @@ fn nordic(ll: &[u8], phy_code: u8) -> Vec<u8> {
 /// beacon and NAN packs (radiotap, one in four with FCS), every 100 ms.
 fn frames(aircraft: u8, rounds: u16) -> Vec<(LinkType, f64, Vec<u8>)> {
     let examples: Vec<[u8; 25]> =
-        ridx::cli::examples().into_iter().filter(|(_, b)| b.len() == 25).map(|(_, b)| b.try_into().unwrap()).collect();
+        ridx_cli::examples().into_iter().filter(|(_, b)| b.len() == 25).map(|(_, b)| b.try_into().unwrap()).collect();
     let mut out = Vec::new();
     let mut buffer = [0u8; 600];
     let mut wrapped = [0u8; 700];

@@ -26,7 +26,7 @@ fn ridx(args: &[&str], stdin: &str) -> (String, bool) {
 #[test]
 fn decode_then_encode_gives_back_the_bytes() {
     let vectors =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/reference_dev.jsonl")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/reference_dev.jsonl")).unwrap();
     let hexes: Vec<String> = vectors
         .lines()
         .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
