@@ -24,10 +24,10 @@
  *    the count byte (the reference reads it first), and never reads more than
  *    3 + 25*n bytes, n being the count byte, once that fits in buflen.
  * 4. odid_wifi_receive_message_pack_nan_action_frame never reads past
- *    buf_size: a frame cut short before the end of its pack is -EINVAL, a frame
- *    whose Service Descriptor Extension Attribute is cut is -ENOMEM (the
- *    reference computes buf_size - 50 as a size_t, which wraps on frames
- *    shorter than 50 bytes, and reads on).
+ *    buf_size: a frame cut short is -EINVAL, or -ENOMEM when only the last byte
+ *    of its Service Descriptor Extension Attribute is missing, the codes the
+ *    reference gives wherever it stays in bounds (it computes buf_size - 50 as
+ *    a size_t, which wraps on frames shorter than 50 bytes, and reads on).
  * 5. odid_wifi_build_message_pack_beacon_frame checks that the SSID fits in
  *    buf before copying it (-ENOMEM); the reference copies it first.
  * 6. decodeHorizontalAccuracy(ODID_HOR_ACC_4NM) returns 7408 m (4 NM). The
@@ -52,6 +52,8 @@
  *    per-field bit-field views of each message are not declared. Their bit
  *    layout depends on the compiler's bit-field allocation; ridx's codec reads
  *    and writes the bytes (see ridx's spec/ for the layout).
+ * 13. Input pointers are const (the reference's mostly are not): callers
+ *    passing non-const pointers compile unchanged.
  * The float semantics (rounding, clamping, the invalid values) are the
  * reference's, bit for bit: ridx's codec is checked against vectors the
  * reference produced.

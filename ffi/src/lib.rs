@@ -24,9 +24,9 @@
 //!   `panic!` and `unreachable!` (clippy lints below); arithmetic is on bounded
 //!   values (counts ≤ 9, lengths ≤ 279) or checked. Should one panic anyway,
 //!   Rust ≥ 1.81 aborts on unwinding out of an `extern "C"` function, so no
-//!   unwind crosses into C. Without `std` the crate's own `#[panic_handler]`
-//!   (thumbv7em builds, whose target default is `panic = "abort"`) parks the
-//!   core; it is unreachable for the same reasons.
+//!   unwind crosses into C. On bare-metal targets (no `std`) the crate's own
+//!   `#[panic_handler]` (thumbv7em's target default is `panic = "abort"`)
+//!   parks the core; it is unreachable for the same reasons.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(
     unsafe_op_in_unsafe_fn,
@@ -690,8 +690,11 @@ pub extern "C" fn decodeTimestampAccuracy(accuracy: c_int) -> f32 {
 
 /// Without `std` nothing can unwind and nothing can panic (see the crate
 /// docs); should it happen anyway, the core stops here rather than return
-/// into C with broken state.
-#[cfg(all(not(feature = "std"), not(test)))]
+/// into C with broken state. Only on bare-metal targets (`target_os =
+/// "none"`): on a host, a build without this crate's `std` feature still gets
+/// `std` (and its handler) through ridx when another workspace member asks
+/// for it.
+#[cfg(all(not(feature = "std"), target_os = "none"))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
     loop {

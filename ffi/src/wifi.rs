@@ -231,9 +231,10 @@ fn matches(frame: &[u8], at: usize, expected: &[u8]) -> bool {
 /// ID, instance 1, control 0x10, both lengths, the SDEA's id, length,
 /// instance and control), writes the transmitter's MAC to `mac` and decodes
 /// the pack into `uas` (initialised first). Returns 0, `-EINVAL` for a frame
-/// that fails a check (or a NULL pointer), `-ENOMEM` for one whose SDEA is
-/// cut off. Nothing past `buf_size` is read: a frame cut short before its
-/// pack ends is `-EINVAL`, where the reference reads on.
+/// that fails a check (or a NULL pointer), `-ENOMEM` for one that lacks only
+/// the last byte of its SDEA (as the reference, which gives the pack decoder
+/// `buf_size − 50` bytes). Nothing past `buf_size` is read: a frame cut
+/// shorter is `-EINVAL`, where the reference may read on.
 ///
 /// # Safety
 /// `uas` is NULL or points to writable memory for an `ODID_UAS_Data`; `mac`
