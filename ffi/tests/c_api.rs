@@ -556,3 +556,64 @@ fn reference_vectors_through_c() {
     assert!(counts.packs_encoded > 0 && counts.packs_refused > 0 && counts.packs_decoded > 0);
     assert!(counts.packs_decode_refused > 0);
 }
+
+// ---------------------------------------------------------------------------
+// Real NAN frames through the receiver
+// ---------------------------------------------------------------------------
+
+/// The shared sample capture (not part of the repository).
+fn sample_capture() -> PathBuf {
+    let shared = std::env::var_os("RIDX_SHARED")
+        .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared"), PathBuf::from);
+    shared.join("captures/odid_wifi_sample.pcap")
+}
+
+/// The 802.11 frames of a classic little-endian pcap with radiotap headers.
+fn radiotap_frames(pcap: &[u8]) -> Vec<&[u8]> {
+    assert_eq!(pcap[..4], [0xD4, 0xC3, 0xB2, 0xA1], "little-endian classic pcap");
+    assert_eq!(u32::from_le_bytes(pcap[20..24].try_into().unwrap()), 127, "LINKTYPE_IEEE802_11_RADIOTAP");
+    let mut frames = Vec::new();
+    let mut rest = &pcap[24..];
+    while rest.len() >= 16 {
+        let captured = u32::from_le_bytes(rest[8..12].try_into().unwrap()) as usize;
+        let packet = &rest[16..16 + captured];
+        let radiotap_len = usize::from(u16::from_le_bytes([packet[2], packet[3]]));
+        frames.push(&packet[radiotap_len..]);
+        rest = &rest[16 + captured..];
+    }
+    frames
+}
+
+/// TRANSPORTS.md: all 21 NAN frames of the sample pass the reference's
+/// `odid_wifi_receive_message_pack_nan_action_frame` (rc 0). They pass ours,
+/// with the transmitter's MAC and the pack ridx's Wi-Fi parser finds.
+#[test]
+#[ignore = "needs $RIDX_SHARED/captures/odid_wifi_sample.pcap, which is not in the repository (.ci/ffi runs it)"]
+fn capture_nan_frames_through_the_receiver() {
+    let pcap = std::fs::read(sample_capture()).unwrap_or_else(|e| panic!("{}: {e}", sample_capture().display()));
+    let mut nan_frames = 0;
+    for frame in radiotap_frames(&pcap) {
+        if frame[0] != 0xD0 {
+            continue;
+        }
+        let mut uas = ODID_UAS_Data::default();
+        let mut mac = [0 as std::ffi::c_char; 6];
+        // SAFETY: `uas` and `mac` are live locals of the right sizes, `frame`
+        // is a slice of exactly the length passed.
+        let rc = unsafe {
+            ridx_ffi::wifi::odid_wifi_receive_message_pack_nan_action_frame(
+                &mut uas,
+                mac.as_mut_ptr(),
+                frame.as_ptr(),
+                frame.len(),
+            )
+        };
+        assert_eq!(rc, 0, "frame {}", ridx::json::hex(frame));
+        assert_eq!(mac.map(|b| b as u8), frame[10..16], "transmitter address");
+        let remote_id = ridx::transport::wifi::parse_remote_id(frame).unwrap().expect("a Remote ID frame");
+        let pack = MessagePack::decode(remote_id.payload, PackMode::Strict).unwrap();
+        same_fields(&rust_uas(&pack), &uas_json(&uas), "NAN frame (Rust vs C)");
+        nan_frames += 1;
+    }
+    assert_eq!(nan_frames, 21, "TRANSPORTS.md counts 21 NAN frames in the sample");
+}
