@@ -17,9 +17,13 @@
 //!   use; a buffer is only ever viewed up to the length the caller gave
 //!   (`buflen`, `buf_size`), and only after the length needed is known to fit.
 //! - Inputs are copied out of C memory with `read` before anything is written,
-//!   so overlapping in/out pointers cannot alias a Rust reference; outputs are
-//!   written with `write` (no reference to possibly uninitialised C memory),
-//!   except `ODID_UAS_Data`, which the reference requires initialised.
+//!   so overlapping in/out pointers cannot alias a Rust reference — except an
+//!   input `ODID_UAS_Data` (920 bytes: too much stack to copy on firmware),
+//!   which is borrowed and used for the last time before any output is written
+//!   (so an output buffer may overlap it).
+//!   Outputs are written with `write` (no reference to possibly uninitialised
+//!   C memory), except an `ODID_UAS_Data` being decoded into, which the
+//!   reference requires initialised.
 //! - No entry point can panic: the crate denies indexing, `unwrap`, `expect`,
 //!   `panic!` and `unreachable!` (clippy lints below); arithmetic is on bounded
 //!   values (counts ≤ 9, lengths ≤ 279) or checked. Should one panic anyway,
@@ -102,6 +106,23 @@ unsafe fn bytes_mut<'a>(p: *mut u8, len: usize) -> Option<&'a mut [u8]> {
     }
     // SAFETY: as for `bytes`, and the caller gives this call the buffer alone.
     Some(unsafe { core::slice::from_raw_parts_mut(p, len) })
+}
+
+/// A shared view of the caller's `ODID_UAS_Data` (not a copy: 920 bytes of
+/// stack matter on firmware); `None` for NULL or misalignment.
+///
+/// # Safety
+/// A non-NULL, aligned `p` must point to an initialised `ODID_UAS_Data` that
+/// nothing writes while the view is used. (The builders use it last before
+/// they write their output, so the output may overlap it, as the
+/// reference's `odid_message_build_pack` allows.)
+unsafe fn uas_ref<'a>(p: *const ODID_UAS_Data) -> Option<&'a ODID_UAS_Data> {
+    if !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: aligned (checked), NULL gives None (`as_ref`), initialised and
+    // unchanged while used by the caller's contract.
+    unsafe { p.as_ref() }
 }
 
 /// A mutable view of the caller's `ODID_UAS_Data`.
@@ -554,12 +575,12 @@ pub unsafe extern "C" fn decodeMessagePack(uas: *mut ODID_UAS_Data, pack: *const
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn odid_message_build_pack(uas: *const ODID_UAS_Data, pack: *mut c_void, buflen: usize) -> c_int {
     // SAFETY: the caller's contract, passed on.
-    let Some(uas) = (unsafe { read(uas) }) else { return NEG_EINVAL };
+    let Some(uas) = (unsafe { uas_ref(uas) }) else { return NEG_EINVAL };
     if pack.is_null() {
         return NEG_EINVAL;
     }
     // SAFETY: `pack` is non-NULL and holds `buflen` bytes by the caller's contract.
-    unsafe { build_pack_into(&uas, pack.cast::<u8>(), buflen) }
+    unsafe { build_pack_into(uas, pack.cast::<u8>(), buflen) }
 }
 
 /// `odid_message_build_pack` into `buf[..buf_size]`; also the pack part of
@@ -577,7 +598,8 @@ pub(crate) unsafe fn build_pack_into(uas: &ODID_UAS_Data, buf: *mut u8, buf_size
     if !convert::check_pack(pack) {
         return -1;
     }
-    // SAFETY: len ≤ buf_size (checked above), so the caller's contract covers it.
+    // SAFETY: len ≤ buf_size (checked above), so the caller's contract covers
+    // it; `uas` is not used from here on, so the bytes may overlap it.
     let Some(out) = (unsafe { bytes_mut(buf, len) }) else { return NEG_EINVAL };
     out.copy_from_slice(pack);
     len as c_int

@@ -8,7 +8,7 @@
 //! 802.11 header.
 
 use crate::types::*;
-use crate::{build_pack_into, bytes, bytes_mut, process_pack, read};
+use crate::{build_pack_into, bytes, bytes_mut, process_pack, read, uas_ref};
 use core::ffi::{c_char, c_int};
 use ridx::transport::TransportError;
 use ridx::transport::wifi::{
@@ -125,7 +125,7 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_nan_action_frame(
     buf_size: usize,
 ) -> c_int {
     // SAFETY: the caller's contract, passed on.
-    let (Some(uas), Some(mac)) = (unsafe { read(uas) }, unsafe { mac_of(mac) }) else { return NEG_EINVAL };
+    let (Some(uas), Some(mac)) = (unsafe { uas_ref(uas) }, unsafe { mac_of(mac) }) else { return NEG_EINVAL };
     if buf.is_null() {
         return NEG_EINVAL;
     }
@@ -136,7 +136,7 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_nan_action_frame(
     }
     let mut pack = [0u8; 228];
     // SAFETY: `pack` is a local 228-byte buffer.
-    let pack_len = unsafe { build_pack_into(&uas, pack.as_mut_ptr(), pack.len()) };
+    let pack_len = unsafe { build_pack_into(uas, pack.as_mut_ptr(), pack.len()) };
     let Ok(pack_len) = usize::try_from(pack_len) else { return pack_len };
     let (Some(pack), Some(needed)) = (pack.get(..pack_len), (NAN_PACK_START + SDEA).checked_add(pack_len)) else {
         return NEG_EINVAL;
@@ -145,7 +145,8 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_nan_action_frame(
     if needed > buf_size {
         return NEG_ENOMEM;
     }
-    // SAFETY: needed ≤ buf_size (checked): the caller's contract covers it.
+    // SAFETY: needed ≤ buf_size (checked): the caller's contract covers it;
+    // `uas` was used for the last time above, so `buf` may overlap it.
     let Some(out) = (unsafe { bytes_mut(buf, needed) }) else { return NEG_EINVAL };
     frame_code(wifi::build_nan_sdf(mac, DEFAULT_CLUSTER_ID, send_counter, pack, out))
 }
@@ -174,7 +175,7 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_beacon_frame(
     buf_size: usize,
 ) -> c_int {
     // SAFETY: the caller's contract, passed on.
-    let (Some(uas), Some(mac)) = (unsafe { read(uas) }, unsafe { mac_of(mac) }) else { return NEG_EINVAL };
+    let (Some(uas), Some(mac)) = (unsafe { uas_ref(uas) }, unsafe { mac_of(mac) }) else { return NEG_EINVAL };
     if buf.is_null() {
         return NEG_EINVAL;
     }
@@ -186,7 +187,12 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_beacon_frame(
         return NEG_EINVAL;
     }
     // SAFETY: non-NULL, and 1 ≤ ssid_len ≤ 32 bytes by the caller's contract.
-    let Some(ssid) = (unsafe { bytes(ssid.cast::<u8>(), ssid_len) }) else { return NEG_EINVAL };
+    let Some(ssid_bytes) = (unsafe { bytes(ssid.cast::<u8>(), ssid_len) }) else { return NEG_EINVAL };
+    // Copied before `buf` is written: the two may overlap.
+    let mut ssid_copy = [0u8; MAX_SSID];
+    let Some(ssid) = ssid_copy.get_mut(..ssid_len) else { return NEG_EINVAL };
+    ssid.copy_from_slice(ssid_bytes);
+    let ssid = &*ssid;
     let before_pack =
         MGMT_HEADER + BEACON_FIXED + SSID_HEADER + ssid_len + SUPPORTED_RATES + VENDOR_HEADER + SERVICE_INFO;
     if before_pack > buf_size {
@@ -194,7 +200,7 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_beacon_frame(
     }
     let mut pack = [0u8; 228];
     // SAFETY: `pack` is a local 228-byte buffer.
-    let pack_len = unsafe { build_pack_into(&uas, pack.as_mut_ptr(), pack.len()) };
+    let pack_len = unsafe { build_pack_into(uas, pack.as_mut_ptr(), pack.len()) };
     let Ok(pack_len) = usize::try_from(pack_len) else { return pack_len };
     let (Some(pack), Some(needed)) = (pack.get(..pack_len), before_pack.checked_add(pack_len)) else {
         return NEG_EINVAL;
@@ -202,7 +208,8 @@ pub unsafe extern "C" fn odid_wifi_build_message_pack_beacon_frame(
     if needed > buf_size {
         return NEG_ENOMEM;
     }
-    // SAFETY: needed ≤ buf_size (checked): the caller's contract covers it.
+    // SAFETY: needed ≤ buf_size (checked): the caller's contract covers it;
+    // `uas` was used for the last time above, so `buf` may overlap it.
     let Some(out) = (unsafe { bytes_mut(buf, needed) }) else { return NEG_EINVAL };
     let code = frame_code(wifi::build_beacon(mac, ssid, send_counter, pack, tsf_microseconds(), out));
     // ridx writes its default interval; the C API takes it as an argument.

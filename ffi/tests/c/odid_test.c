@@ -325,6 +325,15 @@ static void test_packs(void) {
     CHECK(odid_message_build_pack(uas, p, (size_t)len - 1) == -ENOMEM);
     free(p);
     CHECK(odid_message_build_pack(uas, NULL, 300) == -EINVAL && odid_message_build_pack(NULL, full, 300) == -EINVAL);
+    /* An output buffer overlapping the input: the input is read whole first. */
+    ODID_UAS_Data *twin = malloc(sizeof *twin);
+    *twin = *uas;
+    CHECK(odid_message_build_pack(twin, (uint8_t *)twin + 100, 300) == len);
+    CHECK(memcmp((uint8_t *)twin + 100, full, (size_t)len) == 0);
+    *twin = *uas;
+    CHECK(odid_wifi_build_message_pack_nan_action_frame(twin, MAC, 7, (uint8_t *)twin + 8, 400) == 44 + len + 7);
+    CHECK(memcmp((uint8_t *)twin + 8 + 44, full, (size_t)len) == 0);
+    free(twin);
     ODID_UAS_Data *none = malloc(sizeof *none);
     odid_initUasData(none);
     CHECK(odid_message_build_pack(none, full, sizeof full) == -EINVAL);
