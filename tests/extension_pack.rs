@@ -2,7 +2,8 @@
 //! a lenient receiver make of each carriage.
 
 use ridx::extension::{
-    AirframeSize, BroadcastInterval, Candidate, Carriage, Extension, ExtensionBody, PositionError, uas_id_check,
+    AirframeKind, AirframeSize, BroadcastInterval, Candidate, Carriage, Extension, ExtensionBody, ExtensionError,
+    PositionError, uas_id_check,
 };
 use ridx::pack::{PackEntry, PackMode};
 use ridx::*;
@@ -89,8 +90,55 @@ fn unmarked_content_stays_ordinary() {
     let mut native = extension(Carriage::Native, &standard_messages()).encode();
     native[2] = b'X';
     assert!(matches!(Message::decode(&native).unwrap(), Message::Reserved(_)));
-    // Marked and version 1, but candidate 0: a typed error naming the field.
-    let mut bad = extension(Carriage::SelfId, &standard_messages()).encode();
+    // Marked as a native extension, but candidate 0: not a message this
+    // receiver understands, a typed error naming the field (spec §5).
+    let mut bad = extension(Carriage::Native, &standard_messages()).encode();
     bad[4] &= !0x30;
     assert!(matches!(Message::decode(&bad), Err(DecodeError::BadExtension { field: "candidate", .. })));
+}
+
+/// Spec §5: in the compatible carriage, a marked body that breaks a rule
+/// means "ordinary Self-ID", which is what the reference decodes it as, alone
+/// and in a strict pack. The broken extension is reported beside it.
+#[test]
+fn a_broken_extension_in_a_self_id_is_an_ordinary_self_id() {
+    let messages = standard_messages();
+    let good = extension(Carriage::SelfId, &messages).encode();
+    type Breakage = (fn(&mut [u8; 25]), ExtensionError);
+    let breakages: [Breakage; 4] = [
+        (|b| b[4] &= !0x30, ExtensionError::ReservedCandidate),
+        (|b| b[11..13].fill(0), ExtensionError::ReservedInterval),
+        (
+            |b| b[4] &= !0x40,
+            ExtensionError::Inconsistent {
+                candidate: 2,
+                airframe_kind: AirframeKind::UpperBound,
+                expected: AirframeKind::Actual,
+            },
+        ),
+        (|b| b[4] = (b[4] & 0xF0) | 2, ExtensionError::UnknownVersion { version: 2 }),
+    ];
+    for (break_body, reason) in breakages {
+        let mut bytes = good;
+        break_body(&mut bytes);
+        let Ok(Message::SelfId(self_id)) = Message::decode(&bytes) else {
+            panic!("{reason:?}: {:?}", Message::decode(&bytes))
+        };
+        assert_eq!(self_id.encode(), bytes);
+        assert_eq!(self_id.extension(), Some(Err(reason)));
+        // As a pack slot, strict (the reference rules) and lenient alike.
+        let mut pack = vec![0xF2, 25, 2];
+        pack.extend_from_slice(&messages[0].encode());
+        pack.extend_from_slice(&bytes);
+        for mode in [PackMode::Strict, PackMode::Lenient] {
+            let decoded = MessagePack::decode(&pack, mode).unwrap();
+            assert_eq!(decoded.errors().count(), 0, "{mode:?} {reason:?}");
+            assert_eq!(decoded.messages().nth(1), Some(Message::SelfId(self_id)));
+            assert_eq!(decoded.encode().as_bytes(), &pack[..]);
+        }
+    }
+    // The intact extension is read from a Self-ID too; plain text has none.
+    let Message::SelfId(as_self_id) = Message::SelfId(SelfId::decode(&good).unwrap()) else { unreachable!() };
+    assert_eq!(as_self_id.extension(), Some(Ok(Extension::decode(&good).unwrap())));
+    assert_eq!(SelfId::from_text(DescType::TEXT, b"uN survey").unwrap().extension(), None);
 }

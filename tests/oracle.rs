@@ -19,8 +19,12 @@ use common::{fields_of, raw};
 use deku::ctx::{Endian, Order};
 use deku::prelude::*;
 use proptest::prelude::*;
+use ridx::extension::{
+    self, AirframeKind, AirframeSize, BroadcastInterval, Candidate, Carriage, Extension, ExtensionBody, ExtensionError,
+    PositionError,
+};
 use ridx::location::LocationReserved;
-use ridx::pack::{MessagePack, PackEntry, PackMode};
+use ridx::pack::{MessagePack, PackEntry, PackMode, PackNotice};
 use ridx::*;
 
 /// One 25-byte message.
@@ -232,7 +236,7 @@ enum AuthPage {
     Other { auth_data: [u8; 23] },
 }
 
-/// A message pack's header and its messages.
+/// A message pack's header.
 ///
 /// | byte | bit | width | field |
 /// |---|---|---|---|
@@ -240,7 +244,21 @@ enum AuthPage {
 /// | 0 | 4 | 4 | `message_type`, 0xF |
 /// | 1 | 0 | 8 | `single_message_size`, 25 |
 /// | 2 | 0 | 8 | `msg_pack_size` n, ≤ 9 (0 is accepted by a lenient receiver) |
-/// | 3 | 0 | 200·n | `messages` |
+#[derive(Debug, Clone, PartialEq, DekuRead, DekuWrite)]
+#[deku(bit_order = "lsb", endian = "little")]
+struct PackHeader {
+    #[deku(bits = 4)]
+    protocol_version: u8,
+    #[deku(bits = 4, assert_eq = "0xF")]
+    message_type: u8,
+    #[deku(assert_eq = "25")]
+    single_message_size: u8,
+    #[deku(assert = "*msg_pack_size <= 9")]
+    msg_pack_size: u8,
+}
+
+/// A message pack: [`PackHeader`]'s fields, then n messages of 25 bytes
+/// (byte 3 on).
 #[derive(Debug, Clone, PartialEq, DekuRead, DekuWrite)]
 #[deku(bit_order = "lsb", endian = "little")]
 struct PackWire {
@@ -254,6 +272,214 @@ struct PackWire {
     msg_pack_size: u8,
     #[deku(count = "*msg_pack_size")]
     messages: Vec<[u8; 25]>,
+}
+
+/// The uNMAC extension in either carriage: `spec/extension_fields.csv`,
+/// tables `unmac_self_id` and `unmac_native`, which have the same rows but
+/// the type. deku checks the marker (type 0x3 or 0xE, description type 201,
+/// `"uN"`) with `assert`s and reads the body raw; [`ExtensionWire::broken_rule`]
+/// applies the checks of `spec/extension.md` §5 in their order.
+///
+/// | byte | bit | width | field |
+/// |---|---|---|---|
+/// | 0 | 0 | 4 | `protocol_version` |
+/// | 0 | 4 | 4 | `message_type`: 0x3 (Self-ID carriage) or 0xE (native) |
+/// | 1 | 0 | 8 | `desc_type`, 0xC9 |
+/// | 2 | 0 | 16 | `magic`, `"uN"` |
+/// | 4 | 0 | 4 | `format_version` |
+/// | 4 | 4 | 2 | `candidate` |
+/// | 4 | 6 | 1 | `airframe_kind` |
+/// | 4 | 7 | 1 | `reserved_flag` |
+/// | 5 | 0 | 16 | `airframe_size` (u16le, cm) |
+/// | 7 | 0 | 16 | `horizontal_error` (u16le, mm) |
+/// | 9 | 0 | 16 | `vertical_error` (u16le, mm) |
+/// | 11 | 0 | 16 | `interval` (u16le, 125 µs) |
+/// | 13 | 0 | 16 | `location_timestamp` (u16le) |
+/// | 15 | 0 | 16 | `uas_id_check` (u16le) |
+/// | 17 | 0 | 64 | `reserved` |
+#[derive(Debug, Clone, PartialEq, DekuRead, DekuWrite)]
+#[deku(bit_order = "lsb", endian = "little")]
+struct ExtensionWire {
+    #[deku(bits = 4)]
+    protocol_version: u8,
+    #[deku(bits = 4, assert = "*message_type == 0x3 || *message_type == 0xE")]
+    message_type: u8,
+    #[deku(assert_eq = "0xC9")]
+    desc_type: u8,
+    #[deku(assert_eq = "*b\"uN\"")]
+    magic: [u8; 2],
+    #[deku(bits = 4)]
+    format_version: u8,
+    #[deku(bits = 2)]
+    candidate: u8,
+    #[deku(bits = 1)]
+    airframe_kind: u8,
+    #[deku(bits = 1)]
+    reserved_flag: u8,
+    airframe_size: u16,
+    horizontal_error: u16,
+    vertical_error: u16,
+    interval: u16,
+    location_timestamp: u16,
+    uas_id_check: u16,
+    reserved: [u8; 8],
+}
+
+/// 0xFFFF: "unknown" in the size, error and interval fields.
+const UNKNOWN: u16 = 0xFFFF;
+
+fn airframe_kind_of(bit: u8) -> AirframeKind {
+    if bit == 0 { AirframeKind::UpperBound } else { AirframeKind::Actual }
+}
+
+impl ExtensionWire {
+    fn read(bytes: &[u8; 25]) -> Result<Self, DekuError> {
+        let ((rest, bit), wire) = ExtensionWire::from_bytes((bytes, 0))?;
+        assert!(rest.is_empty() && bit == 0, "the model reads exactly 25 bytes");
+        Ok(wire)
+    }
+
+    /// Spec §5's table, in its order: version ≠ 1, candidate 0, kind that
+    /// is not the candidate's (0 for Candidate 1, 1 for 2 and 3), Δt code 0.
+    fn broken_rule(&self) -> Option<ExtensionError> {
+        if self.format_version != 1 {
+            return Some(ExtensionError::UnknownVersion { version: self.format_version });
+        }
+        if self.candidate == 0 {
+            return Some(ExtensionError::ReservedCandidate);
+        }
+        let expected = u8::from(self.candidate != 1);
+        if self.airframe_kind != expected {
+            return Some(ExtensionError::Inconsistent {
+                candidate: self.candidate,
+                airframe_kind: airframe_kind_of(self.airframe_kind),
+                expected: airframe_kind_of(expected),
+            });
+        }
+        (self.interval == 0).then_some(ExtensionError::ReservedInterval)
+    }
+
+    /// The table name and (name, raw value) pairs, in the CSV's row order.
+    fn fields(&self) -> (&'static str, Vec<(&'static str, String)>) {
+        let table = if self.message_type == 0x3 { "unmac_self_id" } else { "unmac_native" };
+        (
+            table,
+            vec![
+                ("protocol_version", raw(self.protocol_version)),
+                ("message_type", raw(self.message_type)),
+                ("desc_type", raw(self.desc_type)),
+                ("magic", raw(self.magic)),
+                ("format_version", raw(self.format_version)),
+                ("candidate", raw(self.candidate)),
+                ("airframe_kind", raw(self.airframe_kind)),
+                ("reserved_flag", raw(self.reserved_flag)),
+                ("airframe_size", raw(self.airframe_size)),
+                ("horizontal_error", raw(self.horizontal_error)),
+                ("vertical_error", raw(self.vertical_error)),
+                ("interval", raw(self.interval)),
+                ("location_timestamp", raw(self.location_timestamp)),
+                ("uas_id_check", raw(self.uas_id_check)),
+                ("reserved", raw(self.reserved)),
+            ],
+        )
+    }
+
+    /// The same extension built from the model's raw fields with the public
+    /// constructors (not with the decoder); `None` if it breaks a rule.
+    fn to_ridx(&self) -> Option<Extension> {
+        if self.broken_rule().is_some() {
+            return None;
+        }
+        let known = |raw: u16| (raw != UNKNOWN).then_some(raw);
+        let body = ExtensionBody {
+            candidate: Candidate::from_code(self.candidate).unwrap(),
+            airframe_size: known(self.airframe_size).map(|cm| AirframeSize::from_cm(cm).unwrap()),
+            horizontal_error: known(self.horizontal_error).map(|mm| PositionError::from_mm(mm).unwrap()),
+            vertical_error: known(self.vertical_error).map(|mm| PositionError::from_mm(mm).unwrap()),
+            interval: known(self.interval).map(|units| BroadcastInterval::from_units(units).unwrap()),
+            location_timestamp: self.location_timestamp,
+            uas_id_check: self.uas_id_check,
+            reserved_flag: self.reserved_flag == 1,
+            reserved: self.reserved,
+        };
+        let carriage = if self.message_type == 0x3 { Carriage::SelfId } else { Carriage::Native };
+        let version = ProtocolVersion::new(self.protocol_version).expect("builders take versions 0–2");
+        Some(Extension::new(carriage, body).with_protocol_version(version))
+    }
+}
+
+/// An extension's fields as the codec gives them, through its accessors
+/// (never from bytes), named and ordered as [`ExtensionWire::fields`].
+fn extension_fields(e: &Extension) -> (&'static str, Vec<(&'static str, String)>) {
+    let b = e.body();
+    let (table, message_type) = match e.carriage() {
+        Carriage::SelfId => ("unmac_self_id", extension::SELF_ID_MESSAGE_TYPE),
+        Carriage::Native => ("unmac_native", extension::NATIVE_MESSAGE_TYPE),
+    };
+    let code = |v: Option<u16>| v.unwrap_or(UNKNOWN);
+    (
+        table,
+        vec![
+            ("protocol_version", raw(e.protocol_version().code())),
+            ("message_type", raw(message_type)),
+            ("desc_type", raw(extension::MARKER[0])),
+            ("magic", raw([extension::MARKER[1], extension::MARKER[2]])),
+            ("format_version", raw(extension::FORMAT_VERSION)),
+            ("candidate", raw(b.candidate.code())),
+            ("airframe_kind", raw(b.airframe_kind() as u8)),
+            ("reserved_flag", raw(u8::from(b.reserved_flag))),
+            ("airframe_size", raw(code(b.airframe_size.map(AirframeSize::cm)))),
+            ("horizontal_error", raw(code(b.horizontal_error.map(PositionError::mm)))),
+            ("vertical_error", raw(code(b.vertical_error.map(PositionError::mm)))),
+            ("interval", raw(code(b.interval.map(BroadcastInterval::units)))),
+            ("location_timestamp", raw(b.location_timestamp)),
+            ("uas_id_check", raw(b.uas_id_check)),
+            ("reserved", raw(b.reserved)),
+        ],
+    )
+}
+
+/// The model of any one message: the extension where its marker and its
+/// rules say so (spec/extension.md §2, §5), else the standard messages.
+#[derive(Debug)]
+enum Model {
+    Standard(Wire),
+    Extension(ExtensionWire),
+}
+
+impl Model {
+    /// A marked body that keeps the rules is the extension; a broken one is
+    /// an ordinary Self-ID in the Self-ID carriage, and refused in the
+    /// native one unless its version is unknown (then it is not marked: a
+    /// reserved message).
+    fn read(bytes: &[u8; 25]) -> Result<Self, DekuError> {
+        if let Ok(extension) = ExtensionWire::read(bytes) {
+            match extension.broken_rule() {
+                None => return Ok(Model::Extension(extension)),
+                Some(ExtensionError::UnknownVersion { .. }) => {}
+                Some(_) if extension.message_type == 0xE => {
+                    return Err(DekuError::Assertion("a native extension that breaks a rule".into()));
+                }
+                Some(_) => {}
+            }
+        }
+        Wire::read(bytes).map(Model::Standard)
+    }
+
+    fn fields(&self) -> (&'static str, Vec<(&'static str, String)>) {
+        match self {
+            Model::Standard(w) => w.fields(),
+            Model::Extension(e) => e.fields(),
+        }
+    }
+}
+
+/// A decoded message's fields, compared with [`Model::fields`].
+fn codec_fields(m: &Message) -> (&'static str, Vec<(&'static str, String)>) {
+    match m {
+        Message::Extension(e) => extension_fields(e),
+        other => fields_of(other),
+    }
 }
 
 impl Wire {
@@ -516,13 +742,38 @@ fn any_message_bytes() -> impl Strategy<Value = [u8; 25]> {
     (0u8..16).prop_flat_map(message_bytes)
 }
 
+/// 25 random bytes bearing the extension's marker, in either carriage:
+/// mostly format version 1, so that each of spec §5's rules is broken, and
+/// kept, often (candidate 0 one time in four, the kind bit wrong one time in
+/// two, Δt code 0 one time in four).
+fn marked_bytes() -> impl Strategy<Value = [u8; 25]> {
+    let carriage = prop_oneof![Just(0x3u8), Just(0xE)];
+    let version = prop_oneof![6 => Just(1u8), 1 => 0u8..16];
+    (proptest::array::uniform25(any::<u8>()), carriage, version, 0u8..4).prop_map(
+        |(mut b, message_type, version, interval)| {
+            b[0] = (message_type << 4) | (b[0] & 0x0F);
+            b[1..4].copy_from_slice(&extension::MARKER);
+            b[4] = (b[4] & 0xF0) | version;
+            if interval == 0 {
+                b[11..13].fill(0);
+            }
+            b
+        },
+    )
+}
+
+/// Any message bytes, one time in eight marked as the extension.
+fn any_slot_bytes() -> impl Strategy<Value = [u8; 25]> {
+    prop_oneof![7 => any_message_bytes(), 1 => marked_bytes()]
+}
+
 fn pack_bytes() -> impl Strategy<Value = Vec<u8>> {
     let header = (
         prop_oneof![9 => (0u8..16).prop_map(|v| 0xF0 | v), 1 => any::<u8>()],
         prop_oneof![9 => Just(25u8), 1 => any::<u8>()],
         prop_oneof![9 => 0u8..=9, 1 => any::<u8>()],
     );
-    let messages = proptest::collection::vec(any_message_bytes(), 10);
+    let messages = proptest::collection::vec(any_slot_bytes(), 10);
     // None: the pack as announced, then 0–30 bytes of padding; Some(cut): cut short.
     let ending = prop_oneof![3 => (0usize..30).prop_map(Err), 1 => any::<prop::sample::Index>().prop_map(Ok)];
     (header, messages, ending).prop_map(|((b0, size, count), messages, ending)| {
@@ -578,10 +829,51 @@ proptest! {
         prop_assert_eq!(typed.encode().to_vec(), model.to_bytes().unwrap());
     }
 
+    /// (d) On random bytes bearing the extension's marker, in both
+    /// carriages, the model and the codec agree: a body that keeps the rules
+    /// is the extension, field by field; a broken one is an ordinary Self-ID
+    /// (Self-ID carriage) with the rule as its note, or refused naming the
+    /// field (native carriage), or, with an unknown version, not marked.
+    #[test]
+    fn extension_decode_agrees_with_the_model(bytes in marked_bytes()) {
+        let model = ExtensionWire::read(&bytes).expect("the marker is forced");
+        prop_assert_eq!(model.to_bytes().unwrap(), bytes.to_vec(), "the model writes what it read");
+        let ours = Message::decode(&bytes);
+        match (model.broken_rule(), model.message_type, &ours) {
+            (None, _, Ok(Message::Extension(e))) => prop_assert_eq!(extension_fields(e), model.fields()),
+            (Some(rule), 0x3, Ok(Message::SelfId(self_id))) => {
+                prop_assert_eq!(self_id.extension(), Some(Err(rule)));
+                prop_assert_eq!(fields_of(&ours.unwrap()), Wire::read(&bytes).unwrap().fields());
+            }
+            (Some(ExtensionError::UnknownVersion { .. }), 0xE, Ok(Message::Reserved(_))) => {}
+            (Some(rule), 0xE, Err(DecodeError::BadExtension { field, .. })) => prop_assert_eq!(*field, rule.field()),
+            (rule, _, _) => prop_assert!(false, "codec {:?} vs model {:?} ({:?})", ours, model, rule),
+        }
+        match Model::read(&bytes) {
+            Ok(m) => prop_assert_eq!(codec_fields(ours.as_ref().unwrap()), m.fields()),
+            Err(_) => prop_assert!(ours.is_err()),
+        }
+    }
+
+    /// (e) An extension built from random raw fields that keep the rules
+    /// encodes to the bytes deku writes for the same fields.
+    #[test]
+    fn extension_encode_agrees_with_the_model(mut bytes in marked_bytes(), version in 0u8..=2) {
+        bytes[0] = (bytes[0] & 0xF0) | version;
+        let model = ExtensionWire::read(&bytes).expect("the marker is forced");
+        match model.to_ridx() {
+            Some(typed) => prop_assert_eq!(typed.encode().to_vec(), model.to_bytes().unwrap()),
+            None => prop_assert!(model.broken_rule().is_some()),
+        }
+    }
+
     /// (c) A lenient pack decode agrees with the model of the header and its
-    /// messages: the same count and version, each slot the model decodes is
-    /// the same message, each it cannot (or that is cut short) is reported
-    /// with its bytes; and encoding the pack gives the model's bytes.
+    /// messages: the same version; the pack holds the whole messages the
+    /// input holds, up to the declared count, and no more; each slot the model
+    /// decodes is the same message, each it cannot is reported with its
+    /// bytes; a count the input does not hold, and bytes after the pack, are
+    /// reported as the model counts them; and encoding the pack gives the
+    /// model's bytes for the messages held.
     #[test]
     fn lenient_pack_agrees_with_the_model(bytes in pack_bytes()) {
         let ours = MessagePack::decode(&bytes, PackMode::Lenient);
@@ -589,41 +881,51 @@ proptest! {
             prop_assert_eq!(ours, Err(DecodeError::Length { expected: 3, actual: bytes.len() }));
             return Ok(());
         }
-        // The model reads the pack zero-filled to the announced length, as
-        // the codec reports a cut-short slot.
-        let announced = 3 + 25 * bytes[2] as usize;
-        let mut filled = bytes.clone();
-        if filled.len() < announced {
-            filled.resize(announced, 0);
-        }
-        let model = PackWire::from_bytes((&filled, 0)).map(|(_, p)| p);
-        let (pack, model) = match (ours, model) {
-            (Ok(pack), Ok(model)) => (pack, model),
+        let header = PackHeader::from_bytes((&bytes, 0)).map(|(_, h)| h);
+        let (pack, header) = match (ours, header) {
+            (Ok(pack), Ok(header)) => (pack, header),
             (Err(DecodeError::WrongType { .. } | DecodeError::BadPack { .. }), Err(DekuError::Assertion(_))) => {
                 return Ok(());
             }
             (ours, model) => return Err(TestCaseError::fail(format!("codec {ours:?} vs model {model:?}"))),
         };
-        prop_assert_eq!(pack.protocol_version.code(), model.protocol_version);
-        prop_assert_eq!(pack.len(), model.msg_pack_size as usize);
-        for (i, (entry, slot)) in pack.entries().zip(&model.messages).enumerate() {
-            let present = bytes.len().saturating_sub(3 + 25 * i);
-            match (entry, Wire::read(slot)) {
-                (PackEntry::Message(m), Ok(w)) if present >= 25 => prop_assert_eq!(fields_of(&m), w.fields()),
-                (PackEntry::Undecodable { bytes: kept, .. }, Err(_)) if present >= 25 => {
+        let declared = usize::from(header.msg_pack_size);
+        let rest = &bytes[3..];
+        let held: Vec<[u8; 25]> = rest.chunks_exact(25).take(declared).map(|c| c.try_into().unwrap()).collect();
+        prop_assert_eq!(pack.protocol_version.code(), header.protocol_version);
+        prop_assert_eq!((pack.len(), pack.declared_len()), (held.len(), declared));
+        let expected_notice = if held.len() < declared {
+            let partial_bytes = (rest.len() - 25 * held.len()) as u8;
+            Some(PackNotice::Truncated { declared: declared as u8, held: held.len() as u8, partial_bytes })
+        } else if rest.len() > 25 * declared {
+            Some(PackNotice::Trailing { bytes: rest.len() - 25 * declared })
+        } else {
+            None
+        };
+        prop_assert_eq!(pack.notice(), expected_notice);
+        for (i, (entry, slot)) in pack.entries().zip(&held).enumerate() {
+            match (entry, Model::read(slot)) {
+                (PackEntry::Message(m), Ok(w)) => prop_assert_eq!(codec_fields(&m), w.fields()),
+                (PackEntry::Undecodable { bytes: kept, present: 25 }, Err(_)) => {
                     prop_assert_eq!(&kept, slot);
                     let error = entry.error().expect("an undecodable entry has an error");
-                    let expected = matches!(error, DecodeError::OutOfRange { .. } | DecodeError::UnknownType { .. });
+                    let expected = matches!(
+                        error,
+                        DecodeError::OutOfRange { .. } | DecodeError::UnknownType { .. } | DecodeError::BadExtension { .. }
+                    );
                     prop_assert!(expected, "slot {}: {:?}", i, error);
-                }
-                (PackEntry::Undecodable { bytes: kept, .. }, _) if present < 25 => {
-                    prop_assert_eq!(&kept, slot);
-                    prop_assert_eq!(entry.error(), Some(DecodeError::Length { expected: 25, actual: present }));
                 }
                 (entry, w) => prop_assert!(false, "slot {}: codec {:?} vs model {:?}", i, entry, w),
             }
         }
-        prop_assert_eq!(pack.encode().as_bytes().to_vec(), model.to_bytes().unwrap());
+        let as_held = PackWire {
+            protocol_version: header.protocol_version,
+            message_type: header.message_type,
+            single_message_size: header.single_message_size,
+            msg_pack_size: held.len() as u8,
+            messages: held,
+        };
+        prop_assert_eq!(pack.encode().as_bytes().to_vec(), as_held.to_bytes().unwrap());
     }
 }
 

@@ -385,7 +385,7 @@ proptest! {
 
     /// JSON drops what a conforming sender never sets (reserved bits, text
     /// after a NUL) and can pick the other wire form of the same value
-    /// (JSON keeps the two wire forms of 63.75 m/s apart): after one trip
+    /// (both wire forms of 63.75 m/s are the speed 63.75): after one trip
     /// through JSON the view no longer changes.
     #[test]
     fn json_view_is_a_fixed_point(i in location_input(), s in system_input(), texts in text_messages()) {
@@ -475,20 +475,23 @@ fn check_consistent(bytes: &[u8]) -> Result<(), TestCaseError> {
 }
 
 #[test]
-fn speed_just_above_63_75_keeps_its_wire_form_through_json() {
-    // (63.75, 64.125) m/s → multiplier 1, raw 0, which decodes as 63.75 m/s;
-    // 63.75 m/s itself is multiplier 0, raw 255. JSON writes the first form as
-    // the next binary32 above 63.75, so each comes back in its own form.
+fn speed_multiplier_1_raw_0_is_63_75_in_json() {
+    // (63.75, 64.125) m/s → multiplier 1, raw 0, which the reference decodes
+    // as raw·0.75 + 63.75 = 63.75 m/s exactly; 63.75 m/s itself encodes as
+    // multiplier 0, raw 255. JSON holds the decoded speed, 63.75, for both,
+    // and building from it gives the second form (spec/README.md §3).
     let m = Location::default().with_speed_horizontal(HorizontalSpeed::from_metres_per_second(64.0).unwrap());
     assert_eq!(m.speed_horizontal(), HorizontalSpeed::from_raw(0, true));
     let view = ridx::json::LocationJson::from(&m);
-    assert_eq!(view.speed_horizontal, Some(f32::from_bits(63.75f32.to_bits() + 1)));
-    let Message::Location(back) = from_json(&Message::from(m), &serde_json::to_string(&view).unwrap()) else {
-        unreachable!()
-    };
-    assert_eq!(back, m);
+    assert_eq!(view.speed_horizontal, Some(63.75));
+    let text = serde_json::to_string(&view).unwrap();
+    assert!(text.contains(r#""speed_horizontal":63.75,"#), "{text}");
+    let Message::Location(back) = from_json(&Message::from(m), &text) else { unreachable!() };
     let canonical = m.with_speed_horizontal(HorizontalSpeed::from_raw(255, false));
+    assert_eq!(back, canonical);
+    // The second form is a fixed point.
     let view = serde_json::to_string(&ridx::json::LocationJson::from(&canonical)).unwrap();
+    assert_eq!(view, text);
     let Message::Location(back) = from_json(&Message::from(canonical), &view) else { unreachable!() };
     assert_eq!(back, canonical);
 }

@@ -39,9 +39,32 @@ fn decode_then_encode_gives_back_the_bytes() {
     assert_eq!(json.lines().count(), hexes.len(), "one line per input");
     let (back, ok) = ridx(&["encode"], &json);
     assert!(ok, "{back}");
+    let mut other_form = 0;
     for (line, hex) in back.lines().zip(&hexes) {
-        assert_eq!(line, hex);
+        // The one documented change (spec/README.md §3): a speed sent as
+        // multiplier 1 / raw 0 is 63.75 m/s in JSON, and comes back as
+        // multiplier 0 / raw 255.
+        let expected = speed_63_75_in_its_other_form(hex);
+        other_form += usize::from(expected != *hex);
+        assert_eq!(line, expected);
     }
+    assert!(other_form > 0, "the vectors hold speeds in (63.75, 64.125) m/s");
+}
+
+/// `hex` with every Location (alone or in a pack) whose speed is
+/// multiplier 1 / raw 0 rewritten as multiplier 0 / raw 255.
+fn speed_63_75_in_its_other_form(hex: &str) -> String {
+    let mut bytes: Vec<u8> =
+        (0..hex.len()).step_by(2).map(|i| u8::from_str_radix(&hex[i..i + 2], 16).unwrap()).collect();
+    let starts: Vec<usize> = if bytes[0] >> 4 == 0xF { (3..bytes.len()).step_by(25).collect() } else { vec![0] };
+    for start in starts {
+        let m = &mut bytes[start..start + 25];
+        if m[0] >> 4 == 0x1 && m[1] & 1 == 1 && m[3] == 0 {
+            m[1] &= !1;
+            m[3] = 255;
+        }
+    }
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 #[test]

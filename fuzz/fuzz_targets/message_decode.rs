@@ -44,9 +44,12 @@ fuzz_target!(|data: &[u8]| {
         }
         Ok(Payload::Pack(pack)) => {
             assert_eq!(Ok(&pack), MessagePack::decode(data, PackMode::Lenient).as_ref());
+            // The messages held, as the input has them (none made up).
             let encoded = pack.encode();
-            let n = encoded.as_bytes().len().min(data.len());
-            assert_eq!(&encoded.as_bytes()[..n], &data[..n]);
+            let encoded = encoded.as_bytes();
+            assert!(encoded.len() <= data.len());
+            assert_eq!((&encoded[..2], usize::from(encoded[2])), (&data[..2], pack.len()));
+            assert_eq!(&encoded[3..], &data[3..encoded.len()]);
         }
         Err(_) => {}
     }
@@ -57,13 +60,19 @@ fuzz_target!(|data: &[u8]| {
         // Only a pack and an Authentication page 0 with a bad length are refused.
         Err(DecodeError::UnknownType { message_type: 0xF }) => assert_eq!(bytes[0] >> 4, 0xF),
         Err(DecodeError::OutOfRange { .. }) => assert_eq!((bytes[0] >> 4, bytes[1] & 0x0F), (0x2, 0)),
-        // …and a marked uNMAC extension whose body breaks a rule.
-        Err(DecodeError::BadExtension { .. }) => assert!(Extension::is_marked(bytes)),
+        // …and a native uNMAC extension (type 0xE) whose body breaks a rule
+        // (in a Self-ID, such a body is an ordinary Self-ID: spec/extension.md §5).
+        Err(DecodeError::BadExtension { .. }) => {
+            assert!(Extension::is_marked(bytes));
+            assert_eq!(bytes[0] >> 4, ridx::extension::NATIVE_MESSAGE_TYPE);
+        }
         Err(e) => panic!("unexpected {e:?}"),
     }
-    if Extension::is_marked(bytes) {
+    match &any {
         // The extension shadows the Self-ID (type 3) and reserved (0xE) views.
-        return;
+        Ok(Message::Extension(_)) => return,
+        Ok(Message::SelfId(s)) => assert!(!matches!(s.extension(), Some(Ok(_)))),
+        _ => {}
     }
     agrees(bytes, 0x0, BasicId::decode(bytes), &any);
     agrees(bytes, 0x1, Location::decode(bytes), &any);

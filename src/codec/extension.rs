@@ -646,13 +646,30 @@ impl Extension {
 
     /// Decodes a marked message (see [`Extension::is_marked`]). A marked
     /// message whose body breaks a rule is refused with
-    /// `DecodeError::BadExtension` naming the field.
+    /// `DecodeError::BadExtension` naming the field. ([`crate::Message::decode`]
+    /// decodes such a message in the Self-ID carriage as the ordinary Self-ID
+    /// it is, spec §5, and [`crate::SelfId::extension`] gives the reason.)
     pub fn decode(bytes: &[u8; 25]) -> Result<Self, crate::DecodeError> {
         if !Self::is_marked(bytes) {
             return Err(crate::DecodeError::WrongType { expected: SELF_ID_MESSAGE_TYPE, actual: bytes[0] >> 4 });
         }
         Self::check_body(bytes)?;
         Ok(Self(*bytes))
+    }
+
+    /// The extension that the bytes of a Self-ID carry: `None` unless bytes
+    /// 1–3 are the [`MARKER`], else the extension or why its body is not one.
+    pub(crate) fn carried_by_self_id(bytes: &Bytes) -> Option<Result<Self, ExtensionError>> {
+        if bytes[field::DESC_TYPE] != MARKER[0] || bytes[field::MAGIC] != MARKER[1..] {
+            return None;
+        }
+        Some(ExtensionBody::decode(Self::body_bytes(bytes)).map(|_| Self(*bytes)))
+    }
+
+    /// Whether the body of a marked message keeps every rule (spec §5).
+    #[inline]
+    pub(crate) fn body_is_valid(bytes: &Bytes) -> bool {
+        ExtensionBody::decode(Self::body_bytes(bytes)).is_ok()
     }
 
     /// The body rules of [`Extension::decode`], for a marked message.

@@ -16,8 +16,8 @@ use alloc::string::String;
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
-use crate::extension::{Carriage, Extension, ExtensionBody};
-use crate::pack::PackEntry;
+use crate::extension::{Carriage, Extension, ExtensionBody, ExtensionError};
+use crate::pack::{PackEntry, PackNotice};
 use crate::{
     Altitude, Angle, AreaRadius, AuthPage, AuthType, Authentication, BasicId, CategoryEu, ClassEu, ClassificationType,
     DecodeError, DescType, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed, IdType, Location,
@@ -217,17 +217,11 @@ impl From<&Location> for LocationJson {
             protocol_version: Some(m.protocol_version().code() as i64),
             status: m.status().into(),
             direction: m.direction().degrees(),
-            speed_horizontal: m.speed_horizontal().metres_per_second().map(|v| {
-                // 63.75 m/s has two wire forms: multiplier 0 / raw 255 (what
-                // the encoder writes for 63.75) and multiplier 1 / raw 0 (what it
-                // writes for 63.75 < v < 64.125). The second is written as the
-                // next binary32 above 63.75 so that it re-encodes to itself.
-                if m.speed_horizontal() == HorizontalSpeed::from_raw(0, true) {
-                    f32::from_bits(v.to_bits() + 1)
-                } else {
-                    v
-                }
-            }),
+            // The decoded speed, as the reference computes it. 63.75 m/s has
+            // two wire forms, multiplier 0 / raw 255 and multiplier 1 / raw 0
+            // (what the encoder writes for 63.75 < v < 64.125); both are 63.75
+            // here, which builds the first (spec/README.md §3).
+            speed_horizontal: m.speed_horizontal().metres_per_second(),
             speed_vertical: m.speed_vertical().metres_per_second(),
             latitude: m.latitude().degrees(),
             longitude: m.longitude().degrees(),
@@ -359,6 +353,36 @@ pub struct SelfIdJson {
     pub protocol_version: Option<i64>,
     pub desc_type: Code,
     pub desc: String,
+    /// Only for a Self-ID bearing the uNMAC extension's marker (description
+    /// type 201, `"uN"`) whose body breaks a rule: why it is an ordinary
+    /// Self-ID and not the extension ([`SelfId::extension`]). A note, not an
+    /// error; ignored when building.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extension_error: Option<ExtensionErrorJson>,
+}
+
+/// Why a body marked as the uNMAC extension is not one (spec/extension.md
+/// §5): the field, its value on the wire and the rule's text.
+#[allow(missing_docs)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExtensionErrorJson {
+    pub field: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<u32>,
+    pub message: String,
+}
+
+impl From<&ExtensionError> for ExtensionErrorJson {
+    fn from(e: &ExtensionError) -> Self {
+        let value = match *e {
+            ExtensionError::UnknownVersion { version } => Some(u32::from(version)),
+            ExtensionError::ReservedCandidate | ExtensionError::ReservedInterval => Some(0),
+            ExtensionError::Inconsistent { airframe_kind, .. } => Some(airframe_kind as u32),
+            ExtensionError::RawOutOfRange { raw, .. } => Some(u32::from(raw)),
+            _ => None,
+        };
+        Self { field: e.field().into(), value, message: alloc::format!("{e}") }
+    }
 }
 
 impl From<&SelfId> for SelfIdJson {
@@ -368,6 +392,7 @@ impl From<&SelfId> for SelfIdJson {
             protocol_version: Some(m.protocol_version().code() as i64),
             desc_type: m.desc_type().into(),
             desc: latin1(m.text()),
+            extension_error: m.extension().and_then(Result::err).as_ref().map(ExtensionErrorJson::from),
         }
     }
 }
@@ -598,20 +623,46 @@ pub enum PackEntryJson {
     Undecodable { error: ErrorJson, hex: String },
 }
 
-/// JSON of a message pack.
+/// JSON of a message pack. `truncated` and `trailing_bytes` appear only
+/// when the input said something besides its messages ([`MessagePack::notice`]).
 #[allow(missing_docs)]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MessagePackJson {
     pub message_type: &'static str,
     pub protocol_version: i64,
     pub messages: Vec<PackEntryJson>,
+    /// The header declared more messages than the input held; `messages`
+    /// are the ones it held.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub truncated: Option<TruncatedJson>,
+    /// Bytes after the declared messages, not part of the pack.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trailing_bytes: Option<usize>,
+}
+
+/// [`PackNotice::Truncated`] in JSON.
+#[allow(missing_docs)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TruncatedJson {
+    pub declared: u8,
+    pub held: u8,
+    pub partial_bytes: u8,
 }
 
 impl From<&MessagePack> for MessagePackJson {
     fn from(p: &MessagePack) -> Self {
+        let (truncated, trailing_bytes) = match p.notice() {
+            None => (None, None),
+            Some(PackNotice::Truncated { declared, held, partial_bytes }) => {
+                (Some(TruncatedJson { declared, held, partial_bytes }), None)
+            }
+            Some(PackNotice::Trailing { bytes }) => (None, Some(bytes)),
+        };
         Self {
             message_type: "message_pack",
             protocol_version: p.protocol_version.code() as i64,
+            truncated,
+            trailing_bytes,
             messages: p
                 .entries()
                 .map(|e| match e {
@@ -714,5 +765,51 @@ impl From<&EncodeError> for ErrorJson {
             _ => {}
         }
         j
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::PackMode;
+
+    /// A pack cut short is shown with the messages it held and a
+    /// `truncated` note; bytes after a pack are counted, not shown.
+    #[test]
+    fn pack_notices_are_in_the_json() {
+        let location: Message = Location::default().into();
+        let full = MessagePack::new(&[location, SelfId::EMPTY.into()]).unwrap().encode();
+        let cut = MessagePack::decode(&full.as_bytes()[..3 + 25 + 7], PackMode::Lenient).unwrap();
+        let json = serde_json::to_value(MessagePackJson::from(&cut)).unwrap();
+        assert_eq!(json["messages"].as_array().unwrap().len(), 1);
+        assert_eq!(json["truncated"], serde_json::json!({"declared": 2, "held": 1, "partial_bytes": 7}));
+        assert!(json.get("trailing_bytes").is_none());
+        let padded = MessagePack::decode(full.padded(), PackMode::Lenient).unwrap();
+        let json = serde_json::to_value(MessagePackJson::from(&padded)).unwrap();
+        assert_eq!(json["trailing_bytes"], crate::pack::MAX_SIZE - full.as_bytes().len());
+        assert!(json.get("truncated").is_none());
+        let whole = MessagePack::decode(full.as_bytes(), PackMode::Lenient).unwrap();
+        let json = serde_json::to_value(MessagePackJson::from(&whole)).unwrap();
+        assert!(json.get("truncated").is_none() && json.get("trailing_bytes").is_none());
+    }
+
+    /// A Self-ID marked as the extension with a broken body is shown as the
+    /// Self-ID it is, with the broken extension as a note beside it.
+    #[test]
+    fn a_broken_extension_is_a_note_beside_the_self_id() {
+        let mut bytes = Extension::new(Carriage::SelfId, ExtensionBody::new(crate::extension::Candidate::One)).encode();
+        bytes[11..13].fill(0); // interval code 0: reserved
+        let message = Message::decode(&bytes).unwrap();
+        let json = serde_json::to_value(MessageJson::from(&message)).unwrap();
+        assert_eq!(json["message_type"], "self_id");
+        assert_eq!(
+            json["extension_error"],
+            serde_json::json!({"field": "interval", "value": 0, "message": alloc::format!("{}", ExtensionError::ReservedInterval)})
+        );
+        // Plain text has no note, and the note is ignored when building.
+        let plain = serde_json::to_value(MessageJson::from(&Message::from(SelfId::EMPTY))).unwrap();
+        assert!(plain.get("extension_error").is_none());
+        let view: SelfIdJson = serde_json::from_value(json).unwrap();
+        assert_eq!(SelfId::try_from(&view).unwrap().desc_type(), DescType::try_from_i64(201).unwrap());
     }
 }

@@ -152,9 +152,9 @@ impl Kind {
 /// The decoding rules of every type, once: in each arm, `$then` is
 /// evaluated with `$kind` bound to that arm's (constant) [`Kind`], so each
 /// use compiles to arms specialised to their variant. Only an
-/// Authentication page 0 (`decodeAuthMessage`'s limits), a marked extension
-/// with a bad body (spec/extension.md) and a nested pack are refused; every
-/// other type keeps every value.
+/// Authentication page 0 (`decodeAuthMessage`'s limits), a native extension
+/// (type 0xE) with a bad body (spec/extension.md §5) and a nested pack are
+/// refused; every other type keeps every value.
 macro_rules! by_kind {
     ($bytes:ident, |$kind:ident| $then:expr) => {
         match $bytes[0] >> 4 {
@@ -170,7 +170,14 @@ macro_rules! by_kind {
                 let $kind = Kind::Authentication;
                 $then
             }),
-            0x3 | 0xE if Extension::is_marked($bytes) => Extension::check_body($bytes).map(|()| {
+            // spec/extension.md §5: in the Self-ID carriage a body that breaks
+            // a rule means "ordinary Self-ID" (as the reference decodes it);
+            // in the native one, "not a message this receiver understands".
+            0x3 if Extension::is_marked($bytes) && Extension::body_is_valid($bytes) => Ok({
+                let $kind = Kind::Extension;
+                $then
+            }),
+            0xE if Extension::is_marked($bytes) => Extension::check_body($bytes).map(|()| {
                 let $kind = Kind::Extension;
                 $then
             }),
@@ -370,7 +377,10 @@ mod tests {
                 }
                 Err(DecodeError::UnknownType { message_type: 0xF }) => prop_assert_eq!(b[0] >> 4, 0xF),
                 Err(DecodeError::OutOfRange { .. }) => prop_assert_eq!(b[0] >> 4, 0x2),
-                Err(DecodeError::BadExtension { .. }) => prop_assert!(Extension::is_marked(&b)),
+                Err(DecodeError::BadExtension { .. }) => {
+                    prop_assert!(Extension::is_marked(&b));
+                    prop_assert_eq!(b[0] >> 4, crate::extension::NATIVE_MESSAGE_TYPE);
+                }
                 Err(e) => prop_assert!(false, "unexpected {e:?}"),
             }
         }

@@ -11,10 +11,19 @@
 //! (`decodeMessagePack` + `checkPackContent`) and refuses a pack that breaks
 //! one; like the reference, a message inside an accepted pack that fails to
 //! decode on its own (an Authentication page 0 whose length is too large) is
-//! reported in its entry while the pack is accepted. [`PackMode::Lenient`],
+//! reported in its entry while the pack is accepted. (A Self-ID marked as the
+//! uNMAC extension whose body breaks a rule is not such a message: it is an
+//! ordinary Self-ID, as the reference decodes it.) [`PackMode::Lenient`],
 //! for receivers, keeps every message it can decode — reserved types, the
 //! native extension, excess counts — and reports each one it could not, with
 //! its index and error; it refuses only a header it cannot split into messages.
+//!
+//! Neither mode invents a byte: a lenient pack whose header declares more
+//! messages than the input holds is the messages it did hold, with a
+//! [`PackNotice::Truncated`] saying how many were declared; bytes after the
+//! declared messages (BLE 5 padding, or anything else) are not part of the
+//! pack and are reported as [`PackNotice::Trailing`]. [`MessagePack::encode`]
+//! writes the messages the pack holds, never more.
 
 use crate::message::Kind;
 use crate::wire::Bytes;
@@ -50,19 +59,42 @@ pub enum PackMode {
 /// (`checkPackContent`; `ODID_BASIC_ID_MAX_MESSAGES` = 2, `ODID_AUTH_MAX_PAGES` = 16).
 const MAX_PER_TYPE: [u8; 6] = [2, 1, 16, 1, 1, 1];
 
+/// What a decoded pack's length said besides its messages
+/// ([`MessagePack::notice`]). Not an error: the pack decoded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PackNotice {
+    /// (Lenient mode only; strict refuses it as [`PackError::Truncated`].)
+    /// The header declared more messages than the input held: the pack holds
+    /// the `held` whole ones, and no slot was made up for the rest.
+    Truncated {
+        /// The header's `msg_pack_size`.
+        declared: u8,
+        /// Whole messages the input held, the pack's [`MessagePack::len`].
+        held: u8,
+        /// Bytes of the next message that the input held (0–24), dropped.
+        partial_bytes: u8,
+    },
+    /// Bytes after the declared messages, not part of the pack.
+    Trailing {
+        /// How many.
+        bytes: usize,
+    },
+}
+
 /// One message slot of a decoded pack.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PackEntry {
     /// A decoded message.
     Message(Message),
-    /// A message that could not be decoded, with its bytes (zero-filled past
-    /// the end of a truncated pack). The error is not stored (it would make
+    /// A message that could not be decoded, with its bytes. The error is not stored (it would make
     /// every entry, and so every pack, much larger): [`PackEntry::error`]
     /// recomputes it from the bytes, which decode the same way every time.
     Undecodable {
         /// The slot's bytes.
         bytes: Bytes,
-        /// How many of the 25 bytes the pack held (25 unless it was cut short).
+        /// How many of the 25 bytes the pack held: 25 in a decoded pack
+        /// (which holds whole messages only, see [`PackNotice::Truncated`]);
+        /// a hand-built entry may say fewer.
         present: u8,
     },
 }
@@ -106,17 +138,36 @@ fn undecodable_error(bytes: &Bytes, present: u8) -> Option<DecodeError> {
 
 /// A decoded or built message pack.
 ///
-/// Kept as the wire has it: each slot's 25 bytes, beside the [`Kind`] its
-/// bytes were checked to be (or none: undecodable). Decoding checks the
-/// header and classifies the nine type nibbles, then copies the slots; the
-/// [`PackEntry`] values are built when read, without a second check.
+/// Kept as the wire has it: each slot's 25 bytes, beside the kind of
+/// message its bytes were checked to be (or none: undecodable). Decoding
+/// checks the header and classifies the nine type nibbles, then copies the
+/// slots; the [`PackEntry`] values are built when read, without a second check.
+///
+/// ```
+/// use ridx::{BasicId, IdType, Location, Message, MessagePack, PackMode, UaType, UasId};
+///
+/// let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"SN1").unwrap());
+/// let pack = MessagePack::new(&[basic_id.into(), Location::default().into()]).unwrap();
+/// let bytes = pack.encode();
+/// assert_eq!(bytes.as_bytes().len(), 3 + 2 * 25);
+///
+/// let received = MessagePack::decode(bytes.as_bytes(), PackMode::Strict).unwrap();
+/// assert_eq!(received.messages().next(), Some(Message::BasicId(basic_id)));
+/// assert_eq!(received.notice(), None);
+/// ```
 #[derive(Clone)]
 pub struct MessagePack {
     /// Protocol version nibble of the pack header.
     pub protocol_version: ProtocolVersion,
+    /// Messages held.
     len: u8,
-    /// Message bytes the decoded pack held: 25·`len` unless it was cut short.
+    /// The header's count (≥ `len`; more only for a truncated lenient pack).
+    declared: u8,
+    /// Message bytes the decoded pack held: 25·`len`, plus those of a
+    /// message cut short.
     present: u8,
+    /// Input bytes after the declared messages.
+    trailing: usize,
     kinds: [Option<Kind>; MAX_MESSAGES],
     slots: [Bytes; MAX_MESSAGES],
 }
@@ -149,12 +200,14 @@ impl MessagePack {
             *slot = m.encode();
         }
         pack.len = messages.len() as u8;
+        pack.declared = pack.len;
         pack.present = (messages.len() * MESSAGE_SIZE) as u8;
         Ok(pack)
     }
 
-    /// Decodes a pack from `bytes` (3 + 25·n bytes; trailing padding, as in
-    /// BLE 5 frames, is ignored).
+    /// Decodes a pack from `bytes` (3 + 25·n bytes; trailing bytes, as the
+    /// padding of BLE 5 frames, are not part of it and are reported by
+    /// [`MessagePack::notice`], as is a lenient pack cut short).
     #[inline]
     pub fn decode(bytes: &[u8], mode: PackMode) -> Result<Self, DecodeError> {
         let mut kinds = [None; MAX_MESSAGES];
@@ -162,8 +215,10 @@ impl MessagePack {
         let header = decode_slots(bytes, mode, &mut kinds, &mut slots)?;
         Ok(Self {
             protocol_version: header.protocol_version,
-            len: header.count as u8,
+            len: header.held,
+            declared: header.declared,
             present: header.present,
+            trailing: header.trailing,
             kinds,
             slots,
         })
@@ -173,7 +228,9 @@ impl MessagePack {
     pub const EMPTY: Self = Self {
         protocol_version: ProtocolVersion::F3411_22,
         len: 0,
+        declared: 0,
         present: 0,
+        trailing: 0,
         kinds: [None; MAX_MESSAGES],
         slots: [[0; MESSAGE_SIZE]; MAX_MESSAGES],
     };
@@ -185,15 +242,38 @@ impl MessagePack {
         self.len = 0;
         let header = decode_slots(bytes, mode, &mut self.kinds, &mut self.slots)?;
         self.protocol_version = header.protocol_version;
-        self.len = header.count as u8;
+        self.len = header.held;
+        self.declared = header.declared;
         self.present = header.present;
+        self.trailing = header.trailing;
         Ok(())
     }
 
-    /// Number of message slots (the header's n).
+    /// Number of message slots the pack holds: the header's n, unless a
+    /// lenient decode found fewer ([`PackNotice::Truncated`]).
     #[inline]
     pub fn len(&self) -> usize {
         self.len as usize
+    }
+
+    /// The header's message count n, which [`MessagePack::len`] is unless
+    /// the input was cut short.
+    pub fn declared_len(&self) -> usize {
+        self.declared as usize
+    }
+
+    /// What the input's length said besides the messages: cut short
+    /// (lenient only), or bytes after the pack. `None` for an input of
+    /// exactly 3 + 25·n bytes, and for a built pack.
+    pub fn notice(&self) -> Option<PackNotice> {
+        if self.declared > self.len {
+            let partial_bytes = (self.present as usize).saturating_sub(self.len() * MESSAGE_SIZE) as u8;
+            Some(PackNotice::Truncated { declared: self.declared, held: self.len, partial_bytes })
+        } else if self.trailing > 0 {
+            Some(PackNotice::Trailing { bytes: self.trailing })
+        } else {
+            None
+        }
     }
 
     /// True for a pack of no messages (only a lenient decoder produces one).
@@ -234,7 +314,8 @@ impl MessagePack {
         }
     }
 
-    /// Encodes the pack: 3 + 25·n bytes.
+    /// Encodes the pack: 3 + 25·n bytes, n = [`MessagePack::len`] (the
+    /// messages held; a truncated pack's missing ones are not made up).
     pub fn encode(&self) -> EncodedPack {
         let mut bytes = [0u8; MAX_SIZE];
         bytes[0] = (MESSAGE_TYPE << 4) | self.protocol_version.code();
@@ -248,7 +329,8 @@ impl MessagePack {
 }
 
 impl PartialEq for MessagePack {
-    /// Same header and same slots (the filler past `len` is not compared).
+    /// Same header and same slots (the filler past `len`, and the
+    /// [`MessagePack::notice`] of a decoded pack, are not compared).
     fn eq(&self, other: &Self) -> bool {
         self.protocol_version == other.protocol_version && self.entries().eq(other.entries())
     }
@@ -274,10 +356,14 @@ impl core::fmt::Debug for MessagePack {
 /// What [`check_header`] found.
 struct Header {
     protocol_version: ProtocolVersion,
-    /// Slots, 0–9.
-    count: usize,
-    /// Message bytes present, at most 25·`count`.
+    /// Slots the header declares, 0–9.
+    declared: u8,
+    /// Whole slots the input holds, at most `declared`.
+    held: u8,
+    /// Message bytes present, at most 25·`declared`.
     present: u8,
+    /// Input bytes after the declared slots.
+    trailing: usize,
 }
 
 /// The pack header's rules (reference `decodeMessagePack`), and in strict
@@ -308,8 +394,14 @@ fn check_header(bytes: &[u8], mode: PackMode) -> Result<Header, DecodeError> {
     if mode == PackMode::Strict && bytes.len() < needed {
         return Err(bad(PackError::Truncated { needed, actual: bytes.len() }));
     }
-    let present = (bytes.len() - field::MESSAGES).min(count * MESSAGE_SIZE) as u8;
-    Ok(Header { protocol_version: ProtocolVersion::from_wire(header[0]), count, present })
+    let present = (bytes.len() - field::MESSAGES).min(count * MESSAGE_SIZE);
+    Ok(Header {
+        protocol_version: ProtocolVersion::from_wire(header[0]),
+        declared: count as u8,
+        held: (present / MESSAGE_SIZE) as u8,
+        present: present as u8,
+        trailing: bytes.len().saturating_sub(needed),
+    })
 }
 
 /// The header's rules, then each slot's kind and bytes: the decoder of
@@ -323,16 +415,12 @@ fn decode_slots(
     slots: &mut [Bytes; MAX_MESSAGES],
 ) -> Result<Header, DecodeError> {
     let header = check_header(bytes, mode)?;
-    // The whole slots the bytes hold, and (lenient only) the one cut short.
-    let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
-    let whole = &whole[..whole.len().min(header.count)];
+    // The whole slots the bytes hold (fewer than declared in lenient mode
+    // only); a message cut short is not one.
+    let (whole, _) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
+    let whole = &whole[..usize::from(header.held)];
     classify(whole, mode, kinds)?;
     slots[..whole.len()].copy_from_slice(whole);
-    if whole.len() < header.count {
-        kinds[whole.len()..header.count].fill(None);
-        slots[whole.len()..header.count].fill([0; MESSAGE_SIZE]);
-        slots[whole.len()][..rest.len()].copy_from_slice(rest);
-    }
     Ok(header)
 }
 
@@ -475,8 +563,10 @@ mod tests {
 
     #[test]
     fn a_pack_is_its_slots_and_a_byte_per_slot() {
-        // Header (version, n, bytes present), nine kinds, nine 25-byte slots.
-        assert_eq!(core::mem::size_of::<MessagePack>(), 3 + MAX_MESSAGES + MAX_MESSAGES * MESSAGE_SIZE);
+        // Header (version, n held, n declared, bytes present), nine kinds,
+        // nine 25-byte slots, and the trailing byte count (aligned).
+        let unaligned = 4 + MAX_MESSAGES + MAX_MESSAGES * MESSAGE_SIZE + core::mem::size_of::<usize>();
+        assert_eq!(core::mem::size_of::<MessagePack>(), unaligned.next_multiple_of(core::mem::align_of::<usize>()));
     }
 
     #[test]
@@ -514,29 +604,71 @@ mod tests {
             lenient.errors().collect::<std::vec::Vec<_>>(),
             [(1, DecodeError::UnknownType { message_type: 0xF })]
         );
-        // Truncated: the first message survives, the second is reported.
-        let lenient = MessagePack::decode(&pack.as_bytes()[..40], PackMode::Lenient).unwrap();
-        assert_eq!(lenient.messages().count(), 1);
-        assert_eq!(lenient.errors().next(), Some((1, DecodeError::Length { expected: 25, actual: 12 })));
         assert!(MessagePack::decode(&pack.as_bytes()[..40], PackMode::Strict).is_err());
     }
 
+    /// A pack that declares more messages than it holds is the messages it
+    /// held and a notice saying so; nothing is invented, so encoding it
+    /// writes no byte the input did not have.
     #[test]
-    fn strict_reports_a_bad_extension_in_its_slot() {
+    fn a_truncated_pack_holds_what_it_held_and_says_so() {
+        let location: Message = Location::default().into();
+        let system: Message = crate::System::default().into();
+        let full = MessagePack::new(&[basic_id(), location, system]).unwrap().encode();
+        let cut = &full.as_bytes()[..3 + 25 + 12];
+        let lenient = MessagePack::decode(cut, PackMode::Lenient).unwrap();
+        assert_eq!(lenient.len(), 1);
+        assert_eq!(lenient.declared_len(), 3);
+        assert_eq!(lenient.messages().collect::<std::vec::Vec<_>>(), [basic_id()]);
+        assert_eq!(lenient.errors().count(), 0);
+        assert_eq!(lenient.notice(), Some(PackNotice::Truncated { declared: 3, held: 1, partial_bytes: 12 }));
+        let mut held = std::vec![0xF2, 25, 1];
+        held.extend_from_slice(&basic_id().encode());
+        assert_eq!(lenient.encode().as_bytes(), &held[..]);
+        // Only the header: nothing held, nothing written back.
+        let empty = MessagePack::decode(&full.as_bytes()[..3], PackMode::Lenient).unwrap();
+        assert_eq!((empty.len(), empty.encode().as_bytes()), (0, &[0xF2, 25, 0][..]));
+        assert_eq!(empty.notice(), Some(PackNotice::Truncated { declared: 3, held: 0, partial_bytes: 0 }));
+        // The whole pack: no notice.
+        assert_eq!(MessagePack::decode(full.as_bytes(), PackMode::Lenient).unwrap().notice(), None);
+    }
+
+    /// Bytes after the declared messages (BLE 5 padding, or anything else)
+    /// are not part of the pack, and are reported, in both modes.
+    #[test]
+    fn trailing_bytes_are_reported() {
+        let full = MessagePack::new(&[basic_id()]).unwrap().encode();
+        let mut long = full.as_bytes().to_vec();
+        long.extend_from_slice(&[0xAA; 5]);
+        for mode in [PackMode::Strict, PackMode::Lenient] {
+            let pack = MessagePack::decode(&long, mode).unwrap();
+            assert_eq!(pack.notice(), Some(PackNotice::Trailing { bytes: 5 }));
+            assert_eq!(pack.encode().as_bytes(), full.as_bytes());
+            let mut scratch = MessagePack::EMPTY;
+            scratch.decode_into(&long, mode).unwrap();
+            assert_eq!(scratch.notice(), Some(PackNotice::Trailing { bytes: 5 }));
+        }
+        let padded = MessagePack::decode(full.padded(), PackMode::Strict).unwrap();
+        assert_eq!(padded.notice(), Some(PackNotice::Trailing { bytes: MAX_SIZE - 28 }));
+    }
+
+    #[test]
+    fn a_bad_extension_in_a_self_id_slot_is_a_self_id() {
         // A Self-ID marked as the extension (desc 201, "uN", version 1) with
-        // the reserved candidate 0: strict accepts the pack (a Self-ID is a
-        // standard type) and reports the slot, as it does an Authentication
-        // page 0 that breaks its limits.
+        // the reserved candidate 0 is an ordinary Self-ID (spec/extension.md
+        // §5), as the reference decodes it: the slot decodes, in both modes.
         let mut bad = [0u8; 25];
         bad[..5].copy_from_slice(&[0x32, 201, b'u', b'N', 0x01]);
         let mut bytes = std::vec![0xF2, 25, 2];
         bytes.extend_from_slice(&basic_id().encode());
         bytes.extend_from_slice(&bad);
-        let pack = MessagePack::decode(&bytes, PackMode::Strict).unwrap();
-        assert_eq!(pack.messages().count(), 1);
-        let errors: std::vec::Vec<_> = pack.errors().collect();
-        assert!(matches!(errors[..], [(1, DecodeError::BadExtension { field: "candidate", .. })]), "{errors:?}");
-        assert_eq!(pack.encode().as_bytes(), &bytes[..]);
+        for mode in [PackMode::Strict, PackMode::Lenient] {
+            let pack = MessagePack::decode(&bytes, mode).unwrap();
+            assert_eq!(pack.errors().count(), 0);
+            let Some(Message::SelfId(self_id)) = pack.messages().nth(1) else { panic!("{pack:?}") };
+            assert_eq!(self_id.extension(), Some(Err(crate::extension::ExtensionError::ReservedCandidate)));
+            assert_eq!(pack.encode().as_bytes(), &bytes[..]);
+        }
     }
 
     proptest! {
@@ -571,11 +703,25 @@ mod tests {
         fn never_panics(bytes in proptest::collection::vec(any::<u8>(), 0..260), strict: bool) {
             let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
             if let Ok(pack) = MessagePack::decode(&bytes, mode) {
+                // No byte is made up: the encoding is the input's header with
+                // the count of messages held, then the input's bytes.
                 let encoded = pack.encode();
-                let n = encoded.as_bytes().len();
-                if bytes.len() >= n {
-                    prop_assert_eq!(encoded.as_bytes(), &bytes[..n]);
-                }
+                let encoded = encoded.as_bytes();
+                prop_assert!(encoded.len() <= bytes.len());
+                prop_assert_eq!(&encoded[..2], &bytes[..2]);
+                prop_assert_eq!(usize::from(encoded[2]), pack.len());
+                prop_assert_eq!(&encoded[3..], &bytes[3..encoded.len()]);
+                let accounted = match pack.notice() {
+                    None => encoded.len(),
+                    Some(PackNotice::Trailing { bytes }) => encoded.len() + bytes,
+                    Some(PackNotice::Truncated { declared, held, partial_bytes }) => {
+                        prop_assert_eq!(mode, PackMode::Lenient);
+                        prop_assert_eq!((usize::from(declared), usize::from(held)), (pack.declared_len(), pack.len()));
+                        prop_assert!(declared > held && partial_bytes < 25);
+                        encoded.len() + usize::from(partial_bytes)
+                    }
+                };
+                prop_assert_eq!(accounted, bytes.len(), "every input byte is held or reported");
             }
         }
 

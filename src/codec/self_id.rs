@@ -36,6 +36,28 @@ impl SelfId {
         Ok(Self::EMPTY.with_desc_type(desc_type).with_desc(wire::text_slot("desc", text)?))
     }
 
+    /// The uNMAC extension this Self-ID carries (`spec/extension.md`), if it
+    /// bears the extension's marker (description type 201, then `"uN"`):
+    /// `Some(Ok(_))` for an intact one, `Some(Err(reason))` for one whose
+    /// body breaks a rule of spec §5. [`crate::Message::decode`] gives an
+    /// intact one as [`crate::Message::Extension`], so a decoded
+    /// [`crate::Message::SelfId`] bearing the marker always has a reason here:
+    /// it is an ordinary Self-ID, as the reference decodes it, and this is the
+    /// note beside it.
+    ///
+    /// ```
+    /// use ridx::extension::{Candidate, Carriage, Extension, ExtensionBody, ExtensionError};
+    /// use ridx::Message;
+    ///
+    /// let mut bytes = Extension::new(Carriage::SelfId, ExtensionBody::new(Candidate::Two)).encode();
+    /// bytes[4] &= !0x30; // candidate 0: reserved
+    /// let Ok(Message::SelfId(self_id)) = Message::decode(&bytes) else { panic!() };
+    /// assert_eq!(self_id.extension(), Some(Err(ExtensionError::ReservedCandidate)));
+    /// ```
+    pub fn extension(&self) -> Option<Result<crate::extension::Extension, crate::extension::ExtensionError>> {
+        crate::extension::Extension::carried_by_self_id(&self.0)
+    }
+
     /// The description text (bytes before the first NUL).
     pub fn text(&self) -> &[u8] {
         wire::until_nul(&self.0[field::DESC.byte..])
