@@ -15,6 +15,9 @@
 //! field tables there are checked against the constants in this crate by
 //! the tests.
 #![cfg_attr(not(any(test, feature = "std")), no_std)]
+// docs.rs (`--cfg docsrs`, see `[package.metadata.docs.rs]`) marks each
+// feature-gated item with the feature it needs.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -23,22 +26,27 @@ extern crate alloc;
 
 pub mod codec;
 #[cfg(feature = "unmac")]
+#[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub mod evaluation;
 pub mod receiving;
 pub mod transport;
 
 // The codec's modules at the crate root, where they have always been.
 #[cfg(feature = "serde")]
+#[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub use codec::json;
 pub use codec::{
     auth, basic_id, enums, error, extension, location, message, operator_id, pack, self_id, system, units, wire,
 };
 /// The uNMAC evaluator under its earlier name; [`evaluation`] is the same module.
 #[cfg(feature = "unmac")]
+#[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub use evaluation as unmac;
 #[cfg(feature = "capture")]
+#[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
 pub use receiving::capture;
 #[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub use receiving::tracker;
 pub use transport::sizes;
 

@@ -151,6 +151,20 @@ fn check_first(last_page_index: u8, length: u8) -> Result<(), PageZeroLimit> {
 /// and written through typed accessors (see [`crate::Location`]). A value
 /// always holds a valid page: page 0's limits are checked when it is decoded
 /// or when its [`AuthPage`] is built.
+///
+/// ```
+/// use ridx::{AuthPage, AuthType, Authentication, Since2019};
+///
+/// // Page 0 of a 2-page signature of 40 bytes (17 on page 0, 23 on page 1).
+/// let page = AuthPage::first(1, 40, Since2019(250_000_000), *b"signature, part 1")?;
+/// let auth = Authentication::new(AuthType::UAS_ID_SIGNATURE, page);
+/// let received = Authentication::decode(&auth.encode())?;
+/// assert_eq!(received.page().number(), 0);
+/// assert_eq!(received.page().header().map(|h| h.length), Some(40));
+/// // Page 0's limits: 40 bytes do not fit in 1 + 0 pages.
+/// assert!(AuthPage::first(0, 40, Since2019(0), [0; 17]).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Authentication(Bytes);
 

@@ -52,6 +52,17 @@ impl UasId {
 
 /// A decoded or built Basic ID message: its 25-byte wire image, read and
 /// written through typed accessors (see [`crate::Location`]).
+///
+/// ```
+/// use ridx::{BasicId, IdType, UaType, UasId};
+///
+/// let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"1581F5FKD229400B")?);
+/// let received = BasicId::decode(&basic_id.encode())?;
+/// assert_eq!(received.id_type(), IdType::SERIAL_NUMBER);
+/// assert_eq!(received.uas_id_text(), b"1581F5FKD229400B");
+/// assert!(UasId::from_text(&[b'x'; 21]).is_err()); // 20 bytes at most
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct BasicId(Bytes);
 

@@ -456,6 +456,19 @@ pub const fn uas_id_check(uas_id: &[u8; 20]) -> u16 {
 /// The 21-byte extension body, format version 1.
 ///
 /// `None` stands for the "unknown" code 0xFFFF of a field.
+///
+/// ```
+/// use ridx::extension::{BroadcastInterval, Candidate, ExtensionBody, ExtensionError};
+///
+/// let body = ExtensionBody { interval: Some(BroadcastInterval::from_seconds(0.02)?), ..ExtensionBody::new(Candidate::One) };
+/// let bytes = body.encode(); // message bytes 4–24
+/// assert_eq!(bytes[0], 0x11); // version 1, candidate 1, upper bound
+/// assert_eq!(ExtensionBody::decode(&bytes), Ok(body));
+/// let mut reserved = bytes;
+/// reserved[0] = 0x01; // candidate 0
+/// assert_eq!(ExtensionBody::decode(&reserved), Err(ExtensionError::ReservedCandidate));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "serde_repr::BodyRepr", into = "serde_repr::BodyRepr"))]
@@ -608,6 +621,25 @@ pub enum Carriage {
 ///
 /// Like the standard messages, the value is its 25-byte wire image (checked
 /// once, when decoded or built): [`Extension::body`] reads the fields.
+///
+/// ```
+/// use ridx::Message;
+/// use ridx::extension::{AirframeSize, BroadcastInterval, Candidate, Carriage, Extension, ExtensionBody, PositionError};
+///
+/// let body = ExtensionBody {
+///     airframe_size: Some(AirframeSize::from_metres(0.92)?),
+///     horizontal_error: Some(PositionError::from_metres(1.9)?),
+///     interval: Some(BroadcastInterval::from_seconds(0.1)?),
+///     ..ExtensionBody::new(Candidate::Two)
+/// };
+/// let bytes = Extension::new(Carriage::SelfId, body).encode();
+/// // A legacy receiver sees a Self-ID of description type 201; ridx sees the extension.
+/// assert_eq!((bytes[0] >> 4, bytes[1]), (0x3, 201));
+/// let Message::Extension(received) = Message::decode(&bytes)? else { panic!("the extension") };
+/// assert_eq!(received.body(), body);
+/// assert_eq!(received.body().horizontal_error.map(PositionError::metres), Some(1.9));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Extension(Bytes);
 

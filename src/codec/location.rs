@@ -136,6 +136,25 @@ impl LocationReserved {
 /// written through its accessor (a few shifts and masks, inlined). Every
 /// field of a decoded message is kept, reserved bits included. Build one with
 /// [`Location::default`] and the `with_*` methods.
+///
+/// ```
+/// use ridx::*;
+///
+/// let location = Location::default()
+///     .with_status(Status::AIRBORNE)
+///     .with_latitude(Angle::latitude("latitude", 52.0116)?)
+///     .with_longitude(Angle::longitude("longitude", 4.3571)?)
+///     .with_altitude_geo(Altitude::from_metres("altitude_geo", 120.0)?)
+///     .with_direction(Direction::from_degrees(271.0)?)
+///     .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(12.5)?)
+///     .with_timestamp(TenthsAfterHour::from_seconds(612.3)?);
+/// let received = Location::decode(&location.encode())?;
+/// assert_eq!(received.latitude().degrees(), 52.0116);
+/// assert_eq!(received.speed_horizontal().metres_per_second(), Some(12.5));
+/// assert_eq!(received.direction().degrees(), Some(271.0));
+/// assert_eq!(received.altitude_baro().metres(), None); // raw 0 is "unknown"
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Location(Bytes);
 

@@ -6,6 +6,20 @@ use crate::wire::{self, Bytes};
 use crate::{Authentication, BasicId, DecodeError, Location, OperatorId, ProtocolVersion, SelfId, System};
 
 /// Message type nibble (byte 0, bits 4–7).
+///
+/// ```
+/// use ridx::{DescType, Message, MessageType, SelfId};
+///
+/// let bytes = Message::from(SelfId::from_text(DescType::TEXT, b"Survey flight")?).encode();
+/// let message = Message::decode(&bytes)?;
+/// assert_eq!(message.message_type(), MessageType::SelfId);
+/// match message {
+///     Message::SelfId(self_id) => assert_eq!(self_id.text(), b"Survey flight"),
+///     other => panic!("{other:?}"),
+/// }
+/// assert_eq!(message.encode(), bytes);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum MessageType {
     /// 0x0.
@@ -71,6 +85,16 @@ impl MessageType {
 }
 
 /// A message of a reserved type (0x6–0xE), kept whole: its 25 bytes.
+///
+/// ```
+/// use ridx::{Message, MessageType, ProtocolVersion, ReservedMessage};
+///
+/// let reserved = ReservedMessage::new(0x9, ProtocolVersion::F3411_22, [0xAB; 24])?;
+/// let message = Message::decode(&Message::from(reserved).encode())?;
+/// assert_eq!(message.message_type(), MessageType::Reserved(0x9));
+/// assert_eq!(message, Message::Reserved(reserved));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct ReservedMessage(Bytes);
 
@@ -354,6 +378,19 @@ pub enum Payload {
 /// Decodes a single message (exactly 25 bytes) or a message pack (type 0xF:
 /// 3 + 25·n bytes, trailing padding ignored). Packs are decoded in lenient
 /// mode, as a receiver wants; use [`MessagePack::decode`] to choose.
+///
+/// ```
+/// use ridx::{Location, Message, MessagePack, PackNotice, Payload};
+///
+/// let location: Message = Location::default().into();
+/// assert_eq!(ridx::decode(&location.encode())?, Payload::Message(location));
+/// // A pack as BLE 5 sends it, padded to 228 bytes: the padding is reported.
+/// let pack = MessagePack::new(&[location])?.encode();
+/// let Payload::Pack(received) = ridx::decode(pack.padded())? else { panic!("a pack") };
+/// assert_eq!(received.messages().collect::<Vec<_>>(), [location]);
+/// assert_eq!(received.notice(), Some(PackNotice::Trailing { bytes: 228 - 28 }));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn decode(bytes: &[u8]) -> Result<Payload, DecodeError> {
     match bytes.first() {
         None => Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: 0 }),

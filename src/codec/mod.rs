@@ -13,6 +13,7 @@ pub mod enums;
 pub mod error;
 pub mod extension;
 #[cfg(feature = "serde")]
+#[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub mod json;
 pub mod location;
 pub mod message;

@@ -27,6 +27,15 @@ pub const MESSAGE_TYPE: u8 = 0x5;
 
 /// A decoded or built Operator ID message: its 25-byte wire image, read and
 /// written through typed accessors (see [`crate::Location`]).
+///
+/// ```
+/// use ridx::{OperatorId, OperatorIdType};
+///
+/// let operator_id = OperatorId::from_text(OperatorIdType::OPERATOR_ID, b"BEL-OP-0042XYZ")?;
+/// let received = OperatorId::decode(&operator_id.encode())?;
+/// assert_eq!(received.text(), b"BEL-OP-0042XYZ");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct OperatorId(Bytes);
 

@@ -25,6 +25,16 @@ pub const MESSAGE_TYPE: u8 = 0x3;
 
 /// A decoded or built Self-ID message: its 25-byte wire image, read and
 /// written through typed accessors (see [`crate::Location`]).
+///
+/// ```
+/// use ridx::{DescType, SelfId};
+///
+/// let self_id = SelfId::from_text(DescType::TEXT, b"Power line survey")?;
+/// let received = SelfId::decode(&self_id.encode())?;
+/// assert_eq!((received.desc_type(), received.text()), (DescType::TEXT, &b"Power line survey"[..]));
+/// assert_eq!(received.extension(), None); // not the uNMAC extension's carriage
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct SelfId(Bytes);
 

@@ -105,6 +105,21 @@ impl SystemReserved {
 /// A decoded or built System message: its 25-byte wire image, read and
 /// written through typed accessors (see [`crate::Location`]). Build one with
 /// [`System::default`] and the `with_*` methods.
+///
+/// ```
+/// use ridx::*;
+///
+/// let system = System::default()
+///     .with_operator_location_type(OperatorLocationType::LIVE_GNSS)
+///     .with_operator_latitude(Angle::latitude("operator_latitude", 50.8629)?)
+///     .with_operator_longitude(Angle::longitude("operator_longitude", 4.6790)?)
+///     .with_area_count(1)
+///     .with_timestamp(Since2019(250_000_123));
+/// let received = System::decode(&system.encode())?;
+/// assert_eq!(received.operator_latitude().degrees(), 50.8629);
+/// assert_eq!((received.area_count(), received.timestamp()), (1, Since2019(250_000_123)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct System(Bytes);
 

@@ -20,7 +20,7 @@
 //!
 //! - [`pair_radius`]: one pair, one instant, with its breakdown ([`Radius`]).
 //! - [`encounter`]: straight constant-velocity tracks: CPA and violations in closed form.
-//! - [`scan`] (feature `alloc`): every conflicting pair of a fleet, via a uniform grid.
+//! - `scan` (feature `alloc`): every conflicting pair of a fleet, via a uniform grid.
 //! - [`distributions`]: the paper's densities of the three terms.
 //! - [`projection`]: latitude/longitude to local metres.
 
@@ -31,6 +31,7 @@ pub mod params;
 pub mod projection;
 pub mod radius;
 #[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod scan;
 pub mod state;
 

@@ -387,6 +387,30 @@ pub(crate) fn combine_inline(profile: Profile, a: &AircraftTerms, b: &AircraftTe
 /// than the truth): σ → 40 m, airframe → 7.5 m (a larger known airframe is
 /// kept), speed → 51.5 m/s, interval → 1 s; the pair's Δt is the larger of
 /// the two intervals. Always finite when `params.is_valid()`.
+///
+/// ```
+/// use ridx::evaluation::{AircraftState, Parameters, Profile, Source, distance_m, pair_radius};
+///
+/// // Two aircraft 100 m apart, as a Candidate 2 extension describes them.
+/// let a = AircraftState::at(0.0, 0.0, Source::Location)
+///     .with_speed(10.0, Source::Location)
+///     .with_airframe(0.9, false, Source::Extension)
+///     .with_sigma_h(1.2, Source::Extension)
+///     .with_interval(0.5, Source::Extension);
+/// let b = AircraftState::at(100.0, 0.0, Source::Location)
+///     .with_speed(20.0, Source::Location)
+///     .with_airframe(1.5, false, Source::Extension)
+///     .with_sigma_h(2.0, Source::Extension)
+///     .with_interval(0.25, Source::Extension);
+/// let params = Parameters::default();
+/// let radius = pair_radius(Profile::Candidate2, &a, &b, &params);
+/// assert_eq!(radius.radius_m, radius.airframe_m + radius.localization_m + radius.mobility_m);
+/// assert_eq!(radius.interval_s, 0.5); // the larger Δt of the pair
+/// assert!((radius.mobility_m - (10.0 + 20.0) * 0.5).abs() < 1e-9);
+/// assert!(!radius.is_violated_by(distance_m(&a, &b)));
+/// // Without the extension's values the standard's worst cases apply.
+/// assert!(pair_radius(Profile::RemoteId, &a, &b, &params).radius_m > radius.radius_m);
+/// ```
 #[inline]
 pub fn pair_radius(profile: Profile, a: &AircraftState, b: &AircraftState, params: &Parameters) -> Radius {
     // One match, then a body specialised for the profile: no per-field

@@ -188,6 +188,7 @@ pub fn scan_each(profile: Profile, states: &[AircraftState], params: &Parameters
 /// order. The grid is built once; its rows are split into chunks, each
 /// searched as [`scan_each`] does and collected in row order.
 #[cfg(feature = "sim")]
+#[cfg_attr(docsrs, doc(cfg(feature = "sim")))]
 pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
     fn each<V: VelSlot>(profile: Profile, states: &[AircraftState], params: &Parameters) -> Vec<Conflict> {
         par_profile::<V, _>(profile, states, params, |g, rows, block| {
@@ -209,6 +210,7 @@ pub fn par_scan(profile: Profile, states: &[AircraftState], params: &Parameters)
 /// The number of conflicting pairs, on every core (feature `sim`, rayon):
 /// `scan(..).len()` without collecting.
 #[cfg(feature = "sim")]
+#[cfg_attr(docsrs, doc(cfg(feature = "sim")))]
 pub fn par_count(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
     fn each<V: VelSlot>(profile: Profile, states: &[AircraftState], params: &Parameters) -> usize {
         par_profile::<V, _>(profile, states, params, |g, rows, block| {

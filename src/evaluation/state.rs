@@ -142,7 +142,7 @@ pub struct AircraftState {
     pub accuracy_bound_m: Option<Sourced<f64>>,
     /// Update/broadcast interval Δt (s).
     pub interval_s: Option<Sourced<f64>>,
-    /// Airborne now. [`crate::evaluation::scan`] skips aircraft on the ground.
+    /// Airborne now. The conflict scan (`evaluation::scan`, feature `alloc`) skips aircraft on the ground.
     pub airborne: bool,
 }
 

@@ -391,6 +391,31 @@ enum Record {
 }
 
 /// Reads a pcap or pcapng capture; an iterator of packets.
+///
+/// ```
+/// use ridx::capture::CaptureReader;
+/// use ridx::transport::ble;
+/// use ridx::{Location, Message};
+///
+/// // A pcap file (link type 251, BLE link layer) of one legacy advertisement.
+/// let message = Message::from(Location::default()).encode();
+/// let mut air = [0u8; 64];
+/// let n = ble::build_legacy([0xC0, 1, 2, 3, 4, 5], 7, &message, &mut air)?;
+/// let mut file = Vec::new();
+/// file.extend(0xA1B2_C3D4u32.to_le_bytes());
+/// file.extend([2u16, 4].iter().flat_map(|v| v.to_le_bytes()));
+/// file.extend([0u32, 0, 65535, 251].iter().flat_map(|v| v.to_le_bytes()));
+/// file.extend([1_700_000_000u32, 0, n as u32, n as u32].iter().flat_map(|v| v.to_le_bytes()));
+/// file.extend_from_slice(&air[..n]);
+///
+/// let mut reader = CaptureReader::from_reader(&file[..])?;
+/// let frame = reader.next().expect("one packet")?;
+/// assert_eq!((frame.link_type, frame.time), (251, Some(1_700_000_000.0)));
+/// let remote_id = frame.remote_id().expect("a Remote ID frame");
+/// assert_eq!((remote_id.counter, remote_id.payload), (7, &message[..]));
+/// assert!(reader.next().is_none());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub struct CaptureReader<R> {
     source: R,
     buffer: Vec<u8>,

@@ -5,6 +5,8 @@
 //! Both are also reachable at the crate root (`ridx::tracker`, `ridx::capture`).
 
 #[cfg(feature = "capture")]
+#[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
 pub mod capture;
 #[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub mod tracker;

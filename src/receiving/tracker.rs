@@ -753,6 +753,27 @@ fn cache_set(key: u64) -> usize {
 }
 
 /// Aircraft, from received frames.
+///
+/// ```
+/// use ridx::tracker::Tracker;
+/// use ridx::transport::{BlePhy, ble};
+/// use ridx::{BasicId, IdType, Location, MessageType, UaType, UasId};
+///
+/// let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"SN1")?);
+/// let address = [0xC0, 0x01, 0x02, 0x03, 0x04, 0x05];
+/// let mut tracker = Tracker::new();
+/// let mut air = [0u8; 64];
+/// for (time, message) in [(0.0, basic_id.encode()), (0.1, Location::default().encode())] {
+///     let n = ble::build_legacy(address, 0, &message, &mut air)?;
+///     let frame = ble::parse_link_layer(&air[..n], BlePhy::Le1M)?.expect("a Remote ID frame");
+///     tracker.receive_frame(time, &frame);
+/// }
+/// assert_eq!(tracker.len(), 1);
+/// let aircraft = tracker.aircraft().next().expect("one aircraft");
+/// assert_eq!(aircraft.basic_ids().next().map(|(id, _)| *id), Some(basic_id));
+/// assert_eq!(aircraft.count(MessageType::Location), 1);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Tracker {
     config: TrackerConfig,

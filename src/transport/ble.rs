@@ -382,6 +382,21 @@ pub fn find_open_drone_id_service_data(adv_data: &[u8]) -> Result<Option<&[u8]>,
 /// Address (data channels, periodic advertising) and other PDU types give
 /// `Ok(None)`. When the three CRC bytes are present, [`RemoteIdFrame::crc_ok`]
 /// tells whether they match; a bad CRC is reported, not rejected.
+///
+/// ```
+/// use ridx::transport::{BlePhy, Transport, ble};
+/// use ridx::{Location, Message};
+///
+/// let message = Message::from(Location::default()).encode();
+/// let mut air = [0u8; 64];
+/// let n = ble::build_legacy([0xC0, 1, 2, 3, 4, 5], 7, &message, &mut air)?;
+/// let frame = ble::parse_link_layer(&air[..n], BlePhy::Le1M)?.expect("a Remote ID frame");
+/// assert_eq!((frame.transport, frame.address, frame.counter), (Transport::BleLegacy, [0xC0, 1, 2, 3, 4, 5], 7));
+/// assert_eq!((frame.payload, frame.crc_ok), (&message[..], Some(true)));
+/// air[n - 1] ^= 1; // a bit error in the CRC is reported, not refused
+/// assert_eq!(ble::parse_link_layer(&air[..n], BlePhy::Le1M)?.map(|f| f.crc_ok), Some(Some(false)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn parse_link_layer(ll: &[u8], phy: BlePhy) -> Result<Option<RemoteIdFrame<'_>>, TransportError> {
     let packet = parse_packet(ll, phy)?;
     if packet.access_address != ADVERTISING_ACCESS_ADDRESS {
@@ -455,6 +470,20 @@ fn parse_extended_remote_id(
 /// Builds an ADV_NONCONN_IND on LE 1M carrying one message, with a random
 /// advertiser address (TxAdd = 1), starting at the Access Address and ending
 /// with the CRC. `adv_address` is in display order. Returns the length (46).
+///
+/// ```
+/// use ridx::transport::{BlePhy, ble};
+/// use ridx::{BasicId, IdType, Message, UaType, UasId};
+///
+/// let basic_id = BasicId::new(IdType::SERIAL_NUMBER, UaType::AEROPLANE, UasId::from_text(b"SN1")?);
+/// let mut air = [0u8; 64];
+/// let n = ble::build_legacy([0xC0, 1, 2, 3, 4, 5], 0, &basic_id.encode(), &mut air)?;
+/// assert_eq!(n, 46);
+/// let frame = ble::parse_link_layer(&air[..n], BlePhy::Le1M)?.expect("a Remote ID frame");
+/// assert_eq!(Message::decode_slice(frame.payload)?, Message::BasicId(basic_id));
+/// assert!(ble::build_legacy([0; 6], 0, &basic_id.encode(), &mut air[..45]).is_err()); // too small
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn build_legacy(
     adv_address: [u8; 6],
     counter: u8,
@@ -509,6 +538,21 @@ impl ExtendedHeaderFields<'_> {
 /// a message pack, starting at the Access Address (with a CI byte 0x00 = S=8
 /// on LE Coded) and ending with the CRC. `pack` must be exactly `3 + 25 × n`
 /// bytes with a valid header. Returns the length written.
+///
+/// ```
+/// use ridx::transport::ble::{self, ExtendedHeaderFields};
+/// use ridx::transport::{BlePhy, Transport};
+/// use ridx::{Location, MessagePack, PackMode};
+///
+/// let pack = MessagePack::new(&[Location::default().into()])?.encode();
+/// let mut air = [0u8; 300];
+/// let fields = ExtendedHeaderFields { tx_power: Some(8), ..ExtendedHeaderFields::default() };
+/// let n = ble::build_extended(BlePhy::Coded, [0xC0, 1, 2, 3, 4, 5], 0x0123, &fields, 9, pack.as_bytes(), &mut air)?;
+/// let frame = ble::parse_link_layer(&air[..n], BlePhy::Coded)?.expect("a Remote ID frame");
+/// assert_eq!((frame.transport, frame.phy, frame.crc_ok), (Transport::BleExtended, Some(BlePhy::Coded), Some(true)));
+/// assert_eq!(MessagePack::decode(frame.payload, PackMode::Strict)?.len(), 1);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn build_extended(
     phy: BlePhy,
     adv_address: [u8; 6],

@@ -75,6 +75,18 @@ pub struct RadiotapInfo {
 
 /// Parses the radiotap header and returns it with the 802.11 frame behind it
 /// (without the FCS when the Flags field says one is there).
+///
+/// ```
+/// use ridx::transport::radiotap;
+///
+/// let ieee80211 = [0x80u8, 0, 0, 0];
+/// let mut out = [0u8; 32];
+/// let n = radiotap::build(&ieee80211, false, &mut out)?;
+/// let (info, frame) = radiotap::parse(&out[..n])?;
+/// assert_eq!((info.len, info.fcs_ok, frame), (n - ieee80211.len(), None, &ieee80211[..]));
+/// assert!(radiotap::parse(&out[..3]).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 // Inlined into `sniffer::parse_remote_id`, which keeps only the FCS verdict
 // and the 802.11 frame: the other fields are then never stored.
 #[inline]
@@ -183,6 +195,17 @@ static FCS32_TABLES: super::SlicingTables = super::slicing_tables(FCS32_POLYNOMI
 
 /// Writes a minimal radiotap header (present = Flags only) in front of an
 /// 802.11 frame, appending the FCS when `with_fcs`. Test and simulation aid.
+///
+/// ```
+/// use ridx::transport::radiotap;
+///
+/// let ieee80211 = [0x80u8, 0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF]; // any 802.11 bytes
+/// let mut out = [0u8; 64];
+/// let n = radiotap::build(&ieee80211, true, &mut out)?;
+/// let (info, frame) = radiotap::parse(&out[..n])?;
+/// assert_eq!((info.has_fcs, info.fcs_ok, frame), (true, Some(true), &ieee80211[..]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn build(ieee80211: &[u8], with_fcs: bool, out: &mut [u8]) -> Result<usize, TransportError> {
     const HEADER_LEN: u16 = 9;
     let needed = usize::from(HEADER_LEN) + ieee80211.len() + if with_fcs { FCS_SIZE } else { 0 };

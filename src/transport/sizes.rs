@@ -2,8 +2,9 @@
 //! uNMAC Candidates on each transport (`spec/airtime.md` derives every
 //! number used here).
 //!
-//! Core arithmetic is `no_std` and allocation-free; the text table
-//! ([`format_table`], [`technologies_table`]) needs the `alloc` feature.
+//! Core arithmetic is `no_std` and allocation-free; the text tables
+//! (`format_table`, `sizes_table`, `technologies_table`) need the `alloc`
+//! feature.
 //!
 //! Definitions:
 //! - *message set*: Basic ID, Location, System, Operator ID (4 messages);
@@ -553,6 +554,7 @@ mod table {
 }
 
 #[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub use table::{format_table, sizes_table, technologies_table};
 
 #[cfg(test)]

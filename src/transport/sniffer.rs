@@ -255,6 +255,24 @@ pub fn le_ll(frame: &[u8]) -> Result<BleCapture<'_>, TransportError> {
 ///   are there, otherwise what the sniffer reported.
 /// * Wi-Fi: radiotap is removed (with the FCS, which sets `crc_ok`); NAN
 ///   sync beacons and other frames give `Ok(None)`.
+///
+/// ```
+/// use ridx::transport::sniffer::{self, LinkType};
+/// use ridx::transport::{BlePhy, ble};
+/// use ridx::{Location, Message};
+///
+/// // A legacy advertisement as LINKTYPE_BLUETOOTH_LE_LL_WITH_PHDR records it:
+/// // RF channel 37, signal −60 dBm, flags de-whitened | signal valid | CRC checked and valid, LE 1M.
+/// let message = Message::from(Location::default()).encode();
+/// let mut air = [0u8; 64];
+/// let n = ble::build_legacy([0xC0, 1, 2, 3, 4, 5], 0, &message, &mut air)?;
+/// let mut record = vec![37, (-60i8) as u8, 0, 0, 0, 0, 0, 0];
+/// record.extend(0x0C03u16.to_le_bytes());
+/// record.extend_from_slice(&air[..n]);
+/// let frame = sniffer::parse_remote_id(LinkType::BluetoothLeLlWithPhdr, &record)?.expect("Remote ID");
+/// assert_eq!((frame.phy, frame.payload), (Some(BlePhy::Le1M), &message[..]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn parse_remote_id(link_type: LinkType, frame: &[u8]) -> Result<Option<RemoteIdFrame<'_>>, TransportError> {
     let capture = match link_type {
         LinkType::Ieee80211 => return wifi::parse_remote_id(frame),

@@ -182,6 +182,17 @@ pub struct NanSyncBeacon {
 
 /// Parses an 802.11 frame (no FCS) and says whether it carries Remote ID,
 /// is a NAN synchronisation beacon, or is something else.
+///
+/// ```
+/// use ridx::transport::wifi::{self, WifiFrame};
+///
+/// let mut frame = [0u8; 128];
+/// let n = wifi::build_nan_sync_beacon([0x02, 1, 2, 3, 4, 5], [0x50, 0x6F, 0x9A, 0x01, 0, 1], 0, &mut frame)?;
+/// assert!(matches!(wifi::parse_80211(&frame[..n])?, WifiFrame::NanSyncBeacon(_)));
+/// assert!(wifi::parse_remote_id(&frame[..n])?.is_none()); // no Remote ID in a sync beacon
+/// assert!(wifi::parse_80211(&frame[..10]).is_err()); // cut short: a typed error
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
     let mut reader = Reader::new(frame);
     let [fc_type, fc_flags] = reader.array::<2>("802.11 frame control")?;
@@ -425,6 +436,19 @@ fn put_management_header(
 /// does: broadcast DA, SA = BSSID = `mac`, interval [`BEACON_INTERVAL_TU`],
 /// capability 0x0420, SSID IE, Supported Rates IE (6 Mb/s), ODID vendor IE.
 /// `ssid` is 1–32 bytes; `pack` is exactly `3 + 25 × n` bytes. No FCS.
+///
+/// ```
+/// use ridx::transport::{Transport, wifi};
+/// use ridx::{Location, MessagePack};
+///
+/// let pack = MessagePack::new(&[Location::default().into()])?.encode();
+/// let mut frame = [0u8; 256];
+/// let n = wifi::build_beacon([0x02, 1, 2, 3, 4, 5], b"RID-SN1", 3, pack.as_bytes(), 0, &mut frame)?;
+/// let remote_id = wifi::parse_remote_id(&frame[..n])?.expect("a Remote ID beacon");
+/// assert_eq!((remote_id.transport, remote_id.address), (Transport::WifiBeacon, [0x02, 1, 2, 3, 4, 5]));
+/// assert_eq!((remote_id.counter, remote_id.payload), (3, pack.as_bytes()));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn build_beacon(
     mac: [u8; 6],
     ssid: &[u8],
@@ -463,6 +487,19 @@ pub fn build_beacon(
 /// `odid_wifi_build_message_pack_nan_action_frame` does: DA = NAN Network
 /// ID, A3 = `cluster_id`, one SDA (instance 1, publish with service info)
 /// and one SDEA whose service update indicator is the counter. No FCS.
+///
+/// ```
+/// use ridx::transport::{Transport, wifi};
+/// use ridx::{Location, MessagePack};
+///
+/// let pack = MessagePack::new(&[Location::default().into()])?.encode();
+/// let mut frame = [0u8; 256];
+/// let cluster = [0x50, 0x6F, 0x9A, 0x01, 0x00, 0x01];
+/// let n = wifi::build_nan_sdf([0x02, 1, 2, 3, 4, 5], cluster, 4, pack.as_bytes(), &mut frame)?;
+/// let remote_id = wifi::parse_remote_id(&frame[..n])?.expect("a Remote ID NAN frame");
+/// assert_eq!((remote_id.transport, remote_id.payload), (Transport::WifiNan, pack.as_bytes()));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn build_nan_sdf(
     mac: [u8; 6],
     cluster_id: [u8; 6],
