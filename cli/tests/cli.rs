@@ -163,3 +163,20 @@ fn unmac_prints_every_profile() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["profiles"]["remote_id"]["mobility_m"], 2.5);
 }
+
+/// A lenient pack that declares more messages than it holds is reported as
+/// truncated with what it held, and `encode` gives back only those bytes:
+/// no zero slot is made up (issue 10).
+#[test]
+fn a_truncated_pack_is_reported_and_encode_invents_no_bytes() {
+    let message = format!("42{}", "00".repeat(24)); // one whole System message
+    let cut = format!("f21903{message}0212");
+    let (json, ok) = ridx(&["decode"], &format!("{cut}\n"));
+    assert!(ok, "{json}");
+    let view: serde_json::Value = serde_json::from_str(json.trim()).unwrap();
+    assert_eq!(view["truncated"], serde_json::json!({"declared": 3, "held": 1, "partial_bytes": 2}));
+    assert_eq!(view["messages"].as_array().unwrap().len(), 1);
+    let (back, ok) = ridx(&["encode"], &json);
+    assert!(ok, "{back}");
+    assert_eq!(back.trim(), format!("f21901{message}"));
+}

@@ -376,8 +376,9 @@ pub enum Payload {
 }
 
 /// Decodes a single message (exactly 25 bytes) or a message pack (type 0xF:
-/// 3 + 25·n bytes, trailing padding ignored). Packs are decoded in lenient
-/// mode, as a receiver wants; use [`MessagePack::decode`] to choose.
+/// 3 + 25·n bytes; trailing padding is not part of it, and is reported by
+/// [`MessagePack::notice`]). Packs are decoded in lenient mode, as a
+/// receiver wants; use [`MessagePack::decode`] to choose.
 ///
 /// ```
 /// use ridx::{Location, Message, MessagePack, PackNotice, Payload};
