@@ -12,6 +12,13 @@
 //! `assert`: Authentication page 0 needs `last_page_index` < 16 and
 //! `length` ≤ 17 + 23·`last_page_index`. A type nibble of 0xF has no variant,
 //! as `Message::decode` refuses a pack.
+//!
+//! The uNMAC extension (`spec/extension_fields.csv`, both carriages) is its
+//! own model, [`ExtensionWire`]: the marker is checked with `assert`s, the
+//! body is read raw and spec §5's rules are applied in their order, so the
+//! model says which rule a body breaks. [`Model`] puts the two together as a
+//! receiver reads a message: an intact marked body is the extension, a broken
+//! one an ordinary Self-ID (Self-ID carriage) or refused (native carriage).
 
 mod common;
 
