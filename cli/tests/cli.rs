@@ -39,9 +39,32 @@ fn decode_then_encode_gives_back_the_bytes() {
     assert_eq!(json.lines().count(), hexes.len(), "one line per input");
     let (back, ok) = ridx(&["encode"], &json);
     assert!(ok, "{back}");
+    let mut other_form = 0;
     for (line, hex) in back.lines().zip(&hexes) {
-        assert_eq!(line, hex);
+        // The one documented change (spec/README.md §3): a speed sent as
+        // multiplier 1 / raw 0 is 63.75 m/s in JSON, and comes back as
+        // multiplier 0 / raw 255.
+        let expected = speed_63_75_in_its_other_form(hex);
+        other_form += usize::from(expected != *hex);
+        assert_eq!(line, expected);
     }
+    assert!(other_form > 0, "the vectors hold speeds in (63.75, 64.125) m/s");
+}
+
+/// `hex` with every Location (alone or in a pack) whose speed is
+/// multiplier 1 / raw 0 rewritten as multiplier 0 / raw 255.
+fn speed_63_75_in_its_other_form(hex: &str) -> String {
+    let mut bytes: Vec<u8> =
+        (0..hex.len()).step_by(2).map(|i| u8::from_str_radix(&hex[i..i + 2], 16).unwrap()).collect();
+    let starts: Vec<usize> = if bytes[0] >> 4 == 0xF { (3..bytes.len()).step_by(25).collect() } else { vec![0] };
+    for start in starts {
+        let m = &mut bytes[start..start + 25];
+        if m[0] >> 4 == 0x1 && m[1] & 1 == 1 && m[3] == 0 {
+            m[1] &= !1;
+            m[3] = 255;
+        }
+    }
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 #[test]
@@ -139,4 +162,21 @@ fn unmac_prints_every_profile() {
     let (out, _) = ridx(&["unmac", a.trim(), b.trim(), "--json", "--interval", "0.1"], "");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["profiles"]["remote_id"]["mobility_m"], 2.5);
+}
+
+/// A lenient pack that declares more messages than it holds is reported as
+/// truncated with what it held, and `encode` gives back only those bytes:
+/// no zero slot is made up (issue 10).
+#[test]
+fn a_truncated_pack_is_reported_and_encode_invents_no_bytes() {
+    let message = format!("42{}", "00".repeat(24)); // one whole System message
+    let cut = format!("f21903{message}0212");
+    let (json, ok) = ridx(&["decode"], &format!("{cut}\n"));
+    assert!(ok, "{json}");
+    let view: serde_json::Value = serde_json::from_str(json.trim()).unwrap();
+    assert_eq!(view["truncated"], serde_json::json!({"declared": 3, "held": 1, "partial_bytes": 2}));
+    assert_eq!(view["messages"].as_array().unwrap().len(), 1);
+    let (back, ok) = ridx(&["encode"], &json);
+    assert!(ok, "{back}");
+    assert_eq!(back.trim(), format!("f21901{message}"));
 }

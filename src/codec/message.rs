@@ -6,6 +6,20 @@ use crate::wire::{self, Bytes};
 use crate::{Authentication, BasicId, DecodeError, Location, OperatorId, ProtocolVersion, SelfId, System};
 
 /// Message type nibble (byte 0, bits 4–7).
+///
+/// ```
+/// use ridx::{DescType, Message, MessageType, SelfId};
+///
+/// let bytes = Message::from(SelfId::from_text(DescType::TEXT, b"Survey flight")?).encode();
+/// let message = Message::decode(&bytes)?;
+/// assert_eq!(message.message_type(), MessageType::SelfId);
+/// match message {
+///     Message::SelfId(self_id) => assert_eq!(self_id.text(), b"Survey flight"),
+///     other => panic!("{other:?}"),
+/// }
+/// assert_eq!(message.encode(), bytes);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum MessageType {
     /// 0x0.
@@ -71,6 +85,16 @@ impl MessageType {
 }
 
 /// A message of a reserved type (0x6–0xE), kept whole: its 25 bytes.
+///
+/// ```
+/// use ridx::{Message, MessageType, ProtocolVersion, ReservedMessage};
+///
+/// let reserved = ReservedMessage::new(0x9, ProtocolVersion::F3411_22, [0xAB; 24])?;
+/// let message = Message::decode(&Message::from(reserved).encode())?;
+/// assert_eq!(message.message_type(), MessageType::Reserved(0x9));
+/// assert_eq!(message, Message::Reserved(reserved));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct ReservedMessage(Bytes);
 
@@ -152,9 +176,9 @@ impl Kind {
 /// The decoding rules of every type, once: in each arm, `$then` is
 /// evaluated with `$kind` bound to that arm's (constant) [`Kind`], so each
 /// use compiles to arms specialised to their variant. Only an
-/// Authentication page 0 (`decodeAuthMessage`'s limits), a marked extension
-/// with a bad body (spec/extension.md) and a nested pack are refused; every
-/// other type keeps every value.
+/// Authentication page 0 (`decodeAuthMessage`'s limits), a native extension
+/// (type 0xE) with a bad body (spec/extension.md §5) and a nested pack are
+/// refused; every other type keeps every value.
 macro_rules! by_kind {
     ($bytes:ident, |$kind:ident| $then:expr) => {
         match $bytes[0] >> 4 {
@@ -170,7 +194,14 @@ macro_rules! by_kind {
                 let $kind = Kind::Authentication;
                 $then
             }),
-            0x3 | 0xE if Extension::is_marked($bytes) => Extension::check_body($bytes).map(|()| {
+            // spec/extension.md §5: in the Self-ID carriage a body that breaks
+            // a rule means "ordinary Self-ID" (as the reference decodes it);
+            // in the native one, "not a message this receiver understands".
+            0x3 if Extension::is_marked($bytes) && Extension::body_is_valid($bytes) => Ok({
+                let $kind = Kind::Extension;
+                $then
+            }),
+            0xE if Extension::is_marked($bytes) => Extension::check_body($bytes).map(|()| {
                 let $kind = Kind::Extension;
                 $then
             }),
@@ -345,8 +376,22 @@ pub enum Payload {
 }
 
 /// Decodes a single message (exactly 25 bytes) or a message pack (type 0xF:
-/// 3 + 25·n bytes, trailing padding ignored). Packs are decoded in lenient
-/// mode, as a receiver wants; use [`MessagePack::decode`] to choose.
+/// 3 + 25·n bytes; trailing padding is not part of it, and is reported by
+/// [`MessagePack::notice`]). Packs are decoded in lenient mode, as a
+/// receiver wants; use [`MessagePack::decode`] to choose.
+///
+/// ```
+/// use ridx::{Location, Message, MessagePack, PackNotice, Payload};
+///
+/// let location: Message = Location::default().into();
+/// assert_eq!(ridx::decode(&location.encode())?, Payload::Message(location));
+/// // A pack as BLE 5 sends it, padded to 228 bytes: the padding is reported.
+/// let pack = MessagePack::new(&[location])?.encode();
+/// let Payload::Pack(received) = ridx::decode(pack.padded())? else { panic!("a pack") };
+/// assert_eq!(received.messages().collect::<Vec<_>>(), [location]);
+/// assert_eq!(received.notice(), Some(PackNotice::Trailing { bytes: 228 - 28 }));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn decode(bytes: &[u8]) -> Result<Payload, DecodeError> {
     match bytes.first() {
         None => Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: 0 }),
@@ -370,7 +415,10 @@ mod tests {
                 }
                 Err(DecodeError::UnknownType { message_type: 0xF }) => prop_assert_eq!(b[0] >> 4, 0xF),
                 Err(DecodeError::OutOfRange { .. }) => prop_assert_eq!(b[0] >> 4, 0x2),
-                Err(DecodeError::BadExtension { .. }) => prop_assert!(Extension::is_marked(&b)),
+                Err(DecodeError::BadExtension { .. }) => {
+                    prop_assert!(Extension::is_marked(&b));
+                    prop_assert_eq!(b[0] >> 4, crate::extension::NATIVE_MESSAGE_TYPE);
+                }
                 Err(e) => prop_assert!(false, "unexpected {e:?}"),
             }
         }

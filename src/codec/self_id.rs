@@ -25,6 +25,16 @@ pub const MESSAGE_TYPE: u8 = 0x3;
 
 /// A decoded or built Self-ID message: its 25-byte wire image, read and
 /// written through typed accessors (see [`crate::Location`]).
+///
+/// ```
+/// use ridx::{DescType, SelfId};
+///
+/// let self_id = SelfId::from_text(DescType::TEXT, b"Power line survey")?;
+/// let received = SelfId::decode(&self_id.encode())?;
+/// assert_eq!((received.desc_type(), received.text()), (DescType::TEXT, &b"Power line survey"[..]));
+/// assert_eq!(received.extension(), None); // not the uNMAC extension's carriage
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct SelfId(Bytes);
 
@@ -34,6 +44,28 @@ impl SelfId {
     /// A Self-ID from text, as `strncpy` (at most 23 bytes).
     pub fn from_text(desc_type: DescType, text: &[u8]) -> Result<Self, EncodeError> {
         Ok(Self::EMPTY.with_desc_type(desc_type).with_desc(wire::text_slot("desc", text)?))
+    }
+
+    /// The uNMAC extension this Self-ID carries (`spec/extension.md`), if it
+    /// bears the extension's marker (description type 201, then `"uN"`):
+    /// `Some(Ok(_))` for an intact one, `Some(Err(reason))` for one whose
+    /// body breaks a rule of spec §5. [`crate::Message::decode`] gives an
+    /// intact one as [`crate::Message::Extension`], so a decoded
+    /// [`crate::Message::SelfId`] bearing the marker always has a reason here:
+    /// it is an ordinary Self-ID, as the reference decodes it, and this is the
+    /// note beside it.
+    ///
+    /// ```
+    /// use ridx::extension::{Candidate, Carriage, Extension, ExtensionBody, ExtensionError};
+    /// use ridx::Message;
+    ///
+    /// let mut bytes = Extension::new(Carriage::SelfId, ExtensionBody::new(Candidate::Two)).encode();
+    /// bytes[4] &= !0x30; // candidate 0: reserved
+    /// let Ok(Message::SelfId(self_id)) = Message::decode(&bytes) else { panic!() };
+    /// assert_eq!(self_id.extension(), Some(Err(ExtensionError::ReservedCandidate)));
+    /// ```
+    pub fn extension(&self) -> Option<Result<crate::extension::Extension, crate::extension::ExtensionError>> {
+        crate::extension::Extension::carried_by_self_id(&self.0)
     }
 
     /// The description text (bytes before the first NUL).
