@@ -656,7 +656,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                 ),
                 color: BLUE,
                 dashed: false,
-                points: sample_curve(|x| airframe.pdf(x), 8.5, 850),
+                points: sample_curve(|x| airframe.pdf(x), 8.5, 340),
             }],
             &[Bound { x: 7.5, label: "Remote ID: 7.5 m".into() }],
             false,
@@ -676,7 +676,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                     ),
                     color,
                     dashed,
-                    points: sample_curve(|x| h.pdf(x), 90.0, 1800),
+                    points: sample_curve(|x| h.pdf(x), 90.0, 900),
                 });
             }
         }
@@ -707,7 +707,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                 ),
                 color: REDDISH_PURPLE,
                 dashed: false,
-                points: sample_curve(|x| mobility_pdf(dt, x), 140.0, 1400),
+                points: sample_curve(|x| mobility_pdf(dt, x), 140.0, 700),
             }],
             &[],
             true,
@@ -894,7 +894,8 @@ impl Distribution {
     fn violin(&self) -> Vec<(f64, f64)> {
         let logs: Vec<f64> = self.sorted.iter().map(|r| r.log10()).collect();
         let (lo, hi) = (quantile_sorted(&logs, 0.005), quantile_sorted(&logs, 0.995));
-        if !(hi - lo > 1e-9) {
+        // The draws are finite (drawable), so the comparison is total.
+        if hi - lo <= 1e-9 {
             return vec![(lo, 1.0)];
         }
         let n = logs.len() as f64;
@@ -1115,6 +1116,9 @@ struct RatePoint {
     ci: Option<(f64, f64)>,
 }
 
+/// The lines of one Δt panel: (profile name, points by density).
+type ProfileLines = Vec<(String, Vec<RatePoint>)>;
+
 /// Paper Fig. 5b as SVG.
 pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
     let mut dropped = 0usize;
@@ -1138,7 +1142,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
             .or_default()
             .push(RatePoint { density: r.density_per_km2, rate: r.per_flight_hour, ci });
     }
-    let mut groups: Vec<(f64, Vec<(String, Vec<RatePoint>)>)> = by_interval
+    let mut groups: Vec<(f64, ProfileLines)> = by_interval
         .into_iter()
         .map(|(bits, profiles)| {
             let lines = profiles
