@@ -204,7 +204,12 @@ fn profile_style(name: &str) -> ProfileStyle {
         }
         None => ProfileStyle {
             order: PROFILES.len(),
-            label: name.into(),
+            // A legend line stays on the canvas.
+            label: if name.chars().count() > 28 {
+                name.chars().take(27).chain(std::iter::once('…')).collect()
+            } else {
+                name.into()
+            },
             color: if name.is_empty() { GREY } else { SKY_BLUE },
             mark: Mark::Circle,
             line_width: 2,
@@ -1170,17 +1175,20 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
     profiles.sort();
     profiles.dedup();
     let heading = "Events per flight hour against traffic density";
-    let panel_w = 470u32;
-    let width = 330 + panel_w * groups.len().max(1) as u32;
+    // One panel per Δt, at most four to a row.
+    let cols = groups.len().clamp(1, 4);
+    let rows_of_panels = groups.len().div_ceil(cols).max(1);
+    let width = 330 + 470 * cols as u32;
+    let height = 52 + 648 * rows_of_panels as u32;
 
-    render(FIG5B_RATES, (width, 700), |root| {
+    render(FIG5B_RATES, (width, height), |root| {
         if groups.is_empty() {
             return empty_figure(root, heading, "no row with a density, Δt and rate to draw");
         }
         title(root, heading)?;
         let (_, body) = root.split_vertically(52);
         let (plots, side) = body.split_horizontally(width - 330);
-        let panels = plots.split_evenly((1, groups.len()));
+        let panels = plots.split_evenly((rows_of_panels, cols));
         let (y_lo, y_hi) = match (
             positive.iter().copied().fold(f64::INFINITY, f64::min),
             positive.iter().copied().fold(0.0, f64::max),
@@ -1197,7 +1205,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
                 .margin(12)
                 .margin_right(18)
                 .x_label_area_size(62)
-                .y_label_area_size(if gi == 0 { 92 } else { 58 })
+                .y_label_area_size(if gi % cols == 0 { 92 } else { 58 })
                 .build_cartesian_2d(log_axis(x_lo, x_hi).log_scale(), log_axis(y_lo, y_hi).log_scale())?;
             let y_fmt = |v: &f64| power_label(*v);
             let x_fmt = |_: &f64| String::new();
@@ -1207,7 +1215,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
                 .x_labels(0)
                 .x_label_formatter(&x_fmt)
                 .x_desc("density λ (aircraft per km²)")
-                .y_desc(if gi == 0 { "events per flight hour (log scale)" } else { "" })
+                .y_desc(if gi % cols == 0 { "events per flight hour (log scale)" } else { "" })
                 .label_style(font(18.0))
                 .axis_desc_style(font(20.0))
                 .bold_line_style(GRID_BOLD)

@@ -386,3 +386,33 @@ fn written_files_are_the_in_memory_figures() {
     assert_eq!(read(&written[2]), rates_svg(&rates).unwrap());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+fn svg_size(svg: &str) -> (f64, f64) {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let r = doc.root_element();
+    (r.attribute("width").unwrap().parse().unwrap(), r.attribute("height").unwrap().parse().unwrap())
+}
+
+#[test]
+fn many_intervals_wrap_into_rows_of_four_panels() {
+    let intervals = [5.0, 3.0, 1.0, 0.1, 0.02, 0.016, 0.01];
+    let rows: Vec<RateRow> = intervals
+        .iter()
+        .flat_map(|&dt| {
+            rows().into_iter().filter(|r| r.interval_s == 1.0).map(move |r| RateRow { interval_s: dt, ..r })
+        })
+        .collect();
+    let svg = rates_svg(&rows).unwrap();
+    let t = check_svg(&svg);
+    for label in ["Δt = 5 s", "Δt = 3 s", "Δt = 16 ms", "Δt = 10 ms"] {
+        assert!(t.iter().any(|x| x == label), "{label}");
+    }
+    let (w7, h7) = svg_size(&svg);
+    let (w2, h2) = svg_size(&rates_svg(&self::rows()).unwrap());
+    assert!(w7 > w2 && h7 > 1.8 * h2, "{w7}×{h7} vs {w2}×{h2}");
+    // A long unknown profile name is shortened in the legend.
+    let mut named = self::rows();
+    named[0].profile = "a_profile_name_far_too_long_for_any_legend".into();
+    let t = check_svg(&rates_svg(&named).unwrap());
+    assert!(has(&t, "a_profile_name_far_too_long…"), "{t:?}");
+}
