@@ -1240,7 +1240,8 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
                     last_label = Some(px + half);
                 }
             }
-            for (name, pts) in lines {
+            // MAC (first in order) is drawn last, on top of every conflict line.
+            for (name, pts) in lines.iter().rev() {
                 let style = profile_style(name);
                 let k = profiles.iter().position(|q| &q.1 == name).unwrap_or(0) as f64;
                 // A small dodge so error bars of neighbouring profiles do not overlap.
