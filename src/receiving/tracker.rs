@@ -82,6 +82,26 @@
 //! [`uas_id_check`](crate::extension::uas_id_check) of one of the aircraft's Basic IDs (`spec/extension.md`):
 //! the accuracy figures are not to be applied to another fix or another UA.
 //!
+//! # History and caps (for the trust checks)
+//!
+//! Each aircraft keeps the last [`HISTORY`] (16) Locations it received, each
+//! with its receive time, counter and transmitter ([`Aircraft::history`]),
+//! how often a Basic ID replaced another UAS ID of the same ID type
+//! ([`Aircraft::identity_changes`]), the airframe sizes its extensions
+//! declared ([`Aircraft::airframe_claims`]) and, per transmitter and message
+//! type, how often the counter stood still while the bytes changed or went
+//! backwards within two seconds ([`Transmitter::counter_anomalies`]).
+//!
+//! Memory is bounded whatever is received: at most
+//! [`TrackerConfig::max_aircraft`] aircraft (default [`DEFAULT_MAX_AIRCRAFT`],
+//! 1024): a new one beyond it evicts the aircraft heard least recently
+//! (counted in [`TrackerStats::evicted`]); at most [`MAX_TRANSMITTERS`] (8)
+//! transmitters per aircraft: a new one, or one a merge brings, beyond it
+//! evicts the transmitter heard least recently. Everything else per aircraft
+//! is a fixed-size array. One transmitter is about 6 KB (17 streams of 32
+//! receptions), one aircraft at most about 50 KB, the whole tracker at the
+//! default cap at most about 50 MB.
+//!
 //! # Cost
 //!
 //! Receiving a frame does not allocate once its transmitter is known (a new
@@ -105,6 +125,20 @@ pub const WINDOW: usize = 32;
 
 /// Default duplicate window, seconds.
 pub const DEFAULT_DUPLICATE_WINDOW_S: f64 = 0.05;
+
+/// Locations kept per aircraft ([`Aircraft::history`]).
+pub const HISTORY: usize = 16;
+
+/// Transmitters kept per aircraft; one more evicts the one heard least recently.
+pub const MAX_TRANSMITTERS: usize = 8;
+
+/// Default cap on the number of aircraft ([`TrackerConfig::max_aircraft`]).
+pub const DEFAULT_MAX_AIRCRAFT: usize = 1024;
+
+/// A counter going backwards counts as an anomaly only when the previous
+/// reception of that type is at most this recent (s): after a longer gap it
+/// is a restart or a wrap past lost frames.
+const BACKSTEP_WINDOW_S: f64 = 2.0;
 
 /// Message slots: the 16 type nibbles (0xF, the pack, stays empty) and the extension.
 const SLOTS: usize = 17;
@@ -133,11 +167,14 @@ pub struct TrackerConfig {
     /// Two receptions of the same message type from the same transmitter with
     /// the same counter and bytes at most this far apart (seconds) are one.
     pub duplicate_window_s: f64,
+    /// Most aircraft kept at once; a new aircraft beyond it evicts the one
+    /// heard least recently (at least 1 is kept).
+    pub max_aircraft: usize,
 }
 
 impl Default for TrackerConfig {
     fn default() -> Self {
-        TrackerConfig { duplicate_window_s: DEFAULT_DUPLICATE_WINDOW_S }
+        TrackerConfig { duplicate_window_s: DEFAULT_DUPLICATE_WINDOW_S, max_aircraft: DEFAULT_MAX_AIRCRAFT }
     }
 }
 
@@ -170,6 +207,11 @@ struct Stream {
     last_time: f64,
     receptions: u64,
     duplicates: u64,
+    /// Receptions whose counter equals the previous one while the bytes differ.
+    counter_stuck: u32,
+    /// Receptions whose counter is behind the previous one (u8 step ≥ 128)
+    /// within [`BACKSTEP_WINDOW_S`].
+    counter_backsteps: u32,
 }
 
 impl Stream {
@@ -181,6 +223,8 @@ impl Stream {
         last_time: 0.0,
         receptions: 0,
         duplicates: 0,
+        counter_stuck: 0,
+        counter_backsteps: 0,
     };
 
     /// Files one reception; false when it is a duplicate.
@@ -192,6 +236,14 @@ impl Stream {
         {
             self.duplicates += 1;
             return false;
+        }
+        if self.receptions > 0 {
+            let step = counter.wrapping_sub(self.last_counter);
+            if step == 0 && *bytes != self.last_bytes {
+                self.counter_stuck = self.counter_stuck.saturating_add(1);
+            } else if step >= 128 && (time - self.last_time).abs() <= BACKSTEP_WINDOW_S {
+                self.counter_backsteps = self.counter_backsteps.saturating_add(1);
+            }
         }
         let head = self.head();
         if let (Some(t), Some(c)) = (self.times.get_mut(head), self.counters.get_mut(head)) {
@@ -314,6 +366,16 @@ impl Transmitter {
         self.streams.iter().map(|s| s.duplicates).sum()
     }
 
+    /// Counter anomalies over every message type: `(stuck, backsteps)`:
+    /// receptions whose counter equals the previous one of that type while
+    /// the bytes changed, and receptions whose counter went backwards within
+    /// two seconds of the previous one (module docs).
+    pub fn counter_anomalies(&self) -> (u32, u32) {
+        self.streams.iter().fold((0u32, 0u32), |(stuck, back), s| {
+            (stuck.saturating_add(s.counter_stuck), back.saturating_add(s.counter_backsteps))
+        })
+    }
+
     /// Whether the counter of `slot` is one per message type (module docs).
     fn per_type_counter(&self, slot: usize) -> bool {
         // BLE legacy sends one message per frame with ODID_msg_counter_t; an
@@ -364,6 +426,107 @@ pub struct PairedExtension<'a> {
     pub location_time: f64,
 }
 
+/// One received Location, as the history keeps it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fix {
+    /// The Location.
+    pub location: Location,
+    /// Receive time, seconds.
+    pub time: f64,
+    /// The counter of the frame that carried it.
+    pub counter: u8,
+    /// The transport it came on.
+    pub transport: Transport,
+    /// The transmitter address.
+    pub address: [u8; 6],
+}
+
+/// The airframe sizes an aircraft's extensions declared (m), over every
+/// extension received.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AirframeClaims {
+    /// The smallest upper bound declared (Candidate 1), if any.
+    pub smallest_upper_bound_m: Option<f64>,
+    /// The largest actual size declared (Candidates 2 and 3), if any.
+    pub largest_actual_m: Option<f64>,
+}
+
+impl AirframeClaims {
+    fn note(&mut self, extension: &Extension) {
+        let body = extension.body();
+        let Some(size) = body.airframe_size else { return };
+        let size = size.metres();
+        let (slot, smaller) = match body.airframe_kind() {
+            crate::extension::AirframeKind::UpperBound => (&mut self.smallest_upper_bound_m, true),
+            crate::extension::AirframeKind::Actual => (&mut self.largest_actual_m, false),
+        };
+        let keep = match *slot {
+            Some(old) if smaller => size < old,
+            Some(old) => size > old,
+            None => true,
+        };
+        if keep {
+            *slot = Some(size);
+        }
+    }
+
+    fn merge(&mut self, other: AirframeClaims) {
+        if let Some(b) = other.smallest_upper_bound_m {
+            self.smallest_upper_bound_m = Some(self.smallest_upper_bound_m.map_or(b, |a| a.min(b)));
+        }
+        if let Some(b) = other.largest_actual_m {
+            self.largest_actual_m = Some(self.largest_actual_m.map_or(b, |a| a.max(b)));
+        }
+    }
+}
+
+/// The last [`HISTORY`] Locations of an aircraft, a ring.
+#[derive(Debug, Clone)]
+struct History {
+    fixes: [Option<Fix>; HISTORY],
+    /// Locations pushed since the ring was (re)built: the next goes to `total % HISTORY`.
+    total: u64,
+}
+
+impl History {
+    const EMPTY: History = History { fixes: [None; HISTORY], total: 0 };
+
+    fn push(&mut self, fix: Fix) {
+        if let Some(slot) = self.fixes.get_mut((self.total % HISTORY as u64) as usize) {
+            *slot = Some(fix);
+        }
+        self.total += 1;
+    }
+
+    /// Oldest first.
+    fn iter(&self) -> impl Iterator<Item = &Fix> {
+        let start = (self.total % HISTORY as u64) as usize;
+        let (newer, older) = self.fixes.split_at(start.min(HISTORY));
+        older.iter().chain(newer).flatten()
+    }
+
+    /// Both rings' fixes, the newest [`HISTORY`] by receive time.
+    fn merge(&mut self, other: &History) {
+        let mut all: Vec<Fix> = self.iter().chain(other.iter()).copied().collect();
+        all.sort_by(|a, b| a.time.total_cmp(&b.time));
+        *self = History::EMPTY;
+        for fix in all.iter().skip(all.len().saturating_sub(HISTORY)) {
+            self.push(*fix);
+        }
+    }
+}
+
+/// The parts of an aircraft a message is filed into (its transmitters are
+/// borrowed separately).
+struct FilingParts<'a> {
+    latest: &'a mut [Option<Received>; SLOTS],
+    basic_ids: &'a mut [Option<Received>; BASIC_ID_SLOTS],
+    auth_pages: &'a mut [Option<(f64, Authentication)>; AUTH_PAGES],
+    history: &'a mut History,
+    identity_changes: &'a mut u32,
+    airframe_claims: &'a mut AirframeClaims,
+}
+
 /// Everything known about one aircraft.
 #[derive(Debug, Clone)]
 pub struct Aircraft {
@@ -372,6 +535,9 @@ pub struct Aircraft {
     latest: [Option<Received>; SLOTS],
     basic_ids: [Option<Received>; BASIC_ID_SLOTS],
     auth_pages: [Option<(f64, Authentication)>; AUTH_PAGES],
+    history: History,
+    identity_changes: u32,
+    airframe_claims: AirframeClaims,
     first_seen: f64,
     last_seen: f64,
 }
@@ -385,9 +551,29 @@ impl Aircraft {
             latest: [None; SLOTS],
             basic_ids: [None; BASIC_ID_SLOTS],
             auth_pages: [None; AUTH_PAGES],
+            history: History::EMPTY,
+            identity_changes: 0,
+            airframe_claims: AirframeClaims::default(),
             first_seen: time,
             last_seen: time,
         }
+    }
+
+    /// The last [`HISTORY`] Locations received, oldest first (by filing
+    /// order; after a merge, by receive time).
+    pub fn history(&self) -> impl Iterator<Item = &Fix> {
+        self.history.iter()
+    }
+
+    /// How often a Basic ID replaced another UAS ID of the same ID type on
+    /// this aircraft (an honest aircraft: 0).
+    pub fn identity_changes(&self) -> u32 {
+        self.identity_changes
+    }
+
+    /// The airframe sizes its extensions declared.
+    pub fn airframe_claims(&self) -> AirframeClaims {
+        self.airframe_claims
     }
 
     /// The aircraft's number.
@@ -511,19 +697,29 @@ impl Aircraft {
     /// can hold its transmitter at the same time. The message is written
     /// once, into its latest slot, and copied from there as a whole (a
     /// Basic ID also goes to its ID slot).
-    fn file(
-        latest: &mut [Option<Received>; SLOTS],
-        basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
-        auth_pages: &mut [Option<(f64, Authentication)>; AUTH_PAGES],
-        slot: usize,
-        received: Received,
-    ) -> Option<UasKey> {
-        let entry = latest.get_mut(slot)?;
+    fn file(parts: FilingParts<'_>, slot: usize, received: Received) -> Option<UasKey> {
+        let entry = parts.latest.get_mut(slot)?;
         let received = entry.insert(received);
         match &received.message {
-            Message::BasicId(basic_id) => Self::file_basic_id(basic_ids, basic_id, *received),
+            Message::BasicId(basic_id) => {
+                Self::file_basic_id(parts.basic_ids, parts.identity_changes, basic_id, *received)
+            }
             Message::Authentication(auth) => {
-                Self::file_auth_page(auth_pages, auth, received.time);
+                Self::file_auth_page(parts.auth_pages, auth, received.time);
+                None
+            }
+            Message::Location(location) => {
+                parts.history.push(Fix {
+                    location: *location,
+                    time: received.time,
+                    counter: received.counter,
+                    transport: received.transport,
+                    address: received.address,
+                });
+                None
+            }
+            Message::Extension(extension) => {
+                parts.airframe_claims.note(extension);
                 None
             }
             _ => None,
@@ -532,6 +728,7 @@ impl Aircraft {
 
     fn file_basic_id(
         basic_ids: &mut [Option<Received>; BASIC_ID_SLOTS],
+        identity_changes: &mut u32,
         basic_id: &BasicId,
         received: Received,
     ) -> Option<UasKey> {
@@ -556,7 +753,12 @@ impl Aircraft {
                 *entry = Some(received);
                 return None;
             }
-            Some(Received { message: Message::BasicId(b), .. }) => UasKey::of(b),
+            Some(Received { message: Message::BasicId(b), .. }) => {
+                if b.id_type().code() == id_type {
+                    *identity_changes = identity_changes.saturating_add(1);
+                }
+                UasKey::of(b)
+            }
             _ => None,
         };
         *entry = Some(received);
@@ -631,6 +833,9 @@ impl Aircraft {
                 *mine = Some(theirs);
             }
         }
+        self.history.merge(&other.history);
+        self.identity_changes = self.identity_changes.saturating_add(other.identity_changes);
+        self.airframe_claims.merge(other.airframe_claims);
         self.transmitters.extend(other.transmitters);
         self.first_seen = self.first_seen.min(other.first_seen);
         self.last_seen = self.last_seen.max(other.last_seen);
@@ -727,6 +932,8 @@ pub struct TrackerStats {
     pub merges: u64,
     /// Aircraft removed by [`Tracker::expire`].
     pub expired: u64,
+    /// Aircraft and transmitters evicted by the caps (module docs).
+    pub evicted: u64,
 }
 
 /// Sets of the transmitter cache (a power of two), of two lines each.
@@ -873,7 +1080,9 @@ impl Tracker {
         };
         let id = aircraft.id;
         raise(&mut aircraft.last_seen, time);
-        let Aircraft { transmitters, latest, basic_ids, auth_pages, .. } = aircraft;
+        let Aircraft {
+            transmitters, latest, basic_ids, auth_pages, history, identity_changes, airframe_claims, ..
+        } = aircraft;
         let Some(transmitter) = transmitters.get_mut(tx) else {
             return FrameOutcome::Ignored(Ignored::BadPayload);
         };
@@ -893,7 +1102,15 @@ impl Tracker {
             }
             let received =
                 Received { message, time, counter: frame.counter, transport: frame.transport, address: frame.address };
-            if Aircraft::file(latest, basic_ids, auth_pages, slot, received).is_some() {
+            let parts = FilingParts {
+                latest: &mut *latest,
+                basic_ids: &mut *basic_ids,
+                auth_pages: &mut *auth_pages,
+                history: &mut *history,
+                identity_changes: &mut *identity_changes,
+                airframe_claims: &mut *airframe_claims,
+            };
+            if Aircraft::file(parts, slot, received).is_some() {
                 new_keys |= 1 << position;
             }
             messages += 1;
@@ -968,14 +1185,66 @@ impl Tracker {
             && let Some(aircraft) = self.aircraft.get_mut(index)
         {
             aircraft.transmitters.push(transmitter);
-            self.transmitters.insert(key, aircraft.id);
-            return (index, aircraft.transmitters.len() - 1);
+            let id = aircraft.id;
+            self.transmitters.insert(key, id);
+            self.trim_transmitters(index);
+            let aircraft = self.aircraft.get(index);
+            let tx = aircraft
+                .and_then(|a| a.transmitters.iter().position(|t| t.transport == transport && t.address == address));
+            return (index, tx.unwrap_or(0));
+        }
+        if self.aircraft.len() >= self.config.max_aircraft.max(1) {
+            self.evict_oldest_aircraft();
         }
         let id = AircraftId(self.next_id);
         self.next_id += 1;
         self.aircraft.push(Aircraft::new(id, transmitter));
         self.transmitters.insert(key, id);
         (self.aircraft.len() - 1, 0)
+    }
+
+    /// Drops the transmitters of aircraft `index` beyond [`MAX_TRANSMITTERS`],
+    /// those heard least recently first (module docs).
+    fn trim_transmitters(&mut self, index: usize) {
+        let Some(aircraft) = self.aircraft.get_mut(index) else { return };
+        let mut trimmed = false;
+        while aircraft.transmitters.len() > MAX_TRANSMITTERS {
+            // The newest entry (the one just added) is never the one evicted.
+            let candidates = aircraft.transmitters.len() - 1;
+            let oldest = aircraft
+                .transmitters
+                .iter()
+                .take(candidates)
+                .enumerate()
+                .min_by(|(_, a), (_, b)| a.last_seen.total_cmp(&b.last_seen))
+                .map(|(i, _)| i);
+            let Some(oldest) = oldest else { break };
+            let gone = aircraft.transmitters.remove(oldest);
+            self.transmitters.remove(&transmitter_key(gone.transport, gone.address));
+            self.stats.evicted += 1;
+            trimmed = true;
+        }
+        if trimmed {
+            // Transmitter indices moved.
+            self.cache = [[CacheLine::EMPTY; 2]; CACHE_SETS];
+        }
+    }
+
+    /// Removes the aircraft heard least recently (module docs, caps).
+    #[cold]
+    fn evict_oldest_aircraft(&mut self) {
+        let oldest = self
+            .aircraft
+            .iter()
+            .enumerate()
+            .min_by(|(_, a), (_, b)| a.last_seen.total_cmp(&b.last_seen))
+            .map(|(i, _)| i);
+        let Some(index) = oldest else { return };
+        let gone = self.aircraft.remove(index);
+        self.transmitters.retain(|_, id| *id != gone.id);
+        self.uas_ids.retain(|_, id| *id != gone.id);
+        self.cache = [[CacheLine::EMPTY; 2]; CACHE_SETS];
+        self.stats.evicted += 1;
     }
 
     /// Records that aircraft `id` announced `key`; merges it with the
@@ -1006,6 +1275,7 @@ impl Tracker {
             && let Some(aircraft) = self.aircraft.get_mut(index)
         {
             aircraft.absorb(gone);
+            self.trim_transmitters(index);
         }
         self.uas_ids.insert(key, survivor);
         self.stats.merges += 1;
@@ -1353,5 +1623,57 @@ mod tests {
         tracker.receive_frame(2.0, &frame(Transport::BleLegacy, BLE_A, 1, &bytes));
         assert_eq!(tracker.len(), 1);
         assert_eq!(tracker.aircraft().next().unwrap().basic_ids().next().unwrap().1.time, 2.0);
+    }
+
+    #[test]
+    fn caps_evict_the_least_recently_heard() {
+        let mut tracker = Tracker::with_config(TrackerConfig { max_aircraft: 4, ..TrackerConfig::default() });
+        let bytes = location(1, 1).encode();
+        for i in 0..10u8 {
+            tracker.receive_frame(f64::from(i), &frame(Transport::BleLegacy, [0xC0, 0, 0, 0, 2, i], i, &bytes));
+        }
+        assert_eq!(tracker.len(), 4);
+        assert_eq!(tracker.stats().evicted, 6);
+        let ids: Vec<_> = tracker.aircraft().map(|a| a.id().0).collect();
+        assert_eq!(ids, [6, 7, 8, 9]);
+        assert!(tracker.by_transmitter(Transport::BleLegacy, [0xC0, 0, 0, 0, 2, 0]).is_none());
+
+        // One UAS ID from twelve addresses: one aircraft, at most eight transmitters.
+        let mut tracker = Tracker::new();
+        let id = basic_id(b"CLONED").encode();
+        for i in 0..12u8 {
+            tracker.receive_frame(f64::from(i), &frame(Transport::BleLegacy, [0xC0, 0, 0, 0, 3, i], i, &id));
+        }
+        assert_eq!(tracker.len(), 1);
+        let aircraft = tracker.aircraft().next().unwrap();
+        assert_eq!(aircraft.transmitters().len(), MAX_TRANSMITTERS);
+        assert_eq!(aircraft.transmitters().last().unwrap().address()[5], 11);
+        assert_eq!(tracker.stats().evicted, 4);
+        assert!(tracker.by_transmitter(Transport::BleLegacy, [0xC0, 0, 0, 0, 3, 0]).is_none());
+    }
+
+    #[test]
+    fn history_identity_and_counters() {
+        let mut tracker = Tracker::new();
+        for i in 0..40u16 {
+            let bytes = location(i, i32::from(i)).encode();
+            tracker.receive_frame(f64::from(i), &frame(Transport::BleLegacy, BLE_A, i as u8, &bytes));
+        }
+        let aircraft = tracker.aircraft().next().unwrap();
+        let lats: Vec<i32> = aircraft.history().map(|f| f.location.latitude().raw()).collect();
+        assert_eq!(lats, (24..40).collect::<Vec<_>>());
+        assert_eq!(aircraft.transmitters()[0].counter_anomalies(), (0, 0));
+        // The counter stands still while the Location changes, then goes back.
+        let bytes = location(100, 100).encode();
+        tracker.receive_frame(40.0, &frame(Transport::BleLegacy, BLE_A, 39, &bytes));
+        let bytes = location(101, 101).encode();
+        tracker.receive_frame(41.0, &frame(Transport::BleLegacy, BLE_A, 3, &bytes));
+        assert_eq!(tracker.aircraft().next().unwrap().transmitters()[0].counter_anomalies(), (1, 1));
+        // Three serial numbers in turn from one transmitter: two changes.
+        for (i, serial) in [&b"SN-A"[..], b"SN-B", b"SN-C", b"SN-C"].iter().enumerate() {
+            let bytes = basic_id(serial).encode();
+            tracker.receive_frame(50.0 + i as f64, &frame(Transport::BleLegacy, BLE_A, i as u8, &bytes));
+        }
+        assert_eq!(tracker.aircraft().next().unwrap().identity_changes(), 2);
     }
 }
