@@ -23,10 +23,12 @@
 //! - [`scan`] (feature `alloc`): every conflicting pair of a fleet, via a uniform grid.
 //! - [`distributions`]: the paper's densities of the three terms.
 //! - [`projection`]: latitude/longitude to local metres.
+//! - [`overrides`]: a receiver policy decides which claimed inputs a radius may use.
 
 pub mod distributions;
 pub mod encounter;
 pub mod messages;
+pub mod overrides;
 pub mod params;
 pub mod projection;
 pub mod radius;
@@ -34,6 +36,7 @@ pub mod radius;
 pub mod scan;
 pub mod state;
 
+pub use overrides::{Judged, Policy, TrustLevel, TrustedRadius, apply_policy, trusted_pair_radius};
 pub use params::Parameters;
 pub use radius::{AircraftTerms, PairSources, Profile, Radius, combine, distance_m, pair_radius};
 pub use state::{AircraftState, Airframe, Position, Source, Sourced, Velocity, horizontal_accuracy_bound_m};

@@ -194,6 +194,22 @@ fn valid_positive(v: f64) -> Option<f64> {
     if v.to_bits().wrapping_sub(1) < SATURATION_BITS { Some(v) } else { valid_rare(v).filter(|&v| v > 0.0) }
 }
 
+/// What a present input resolves to (`spec/unmac.md`, "Conservative at the
+/// edges"): `Some((value, source))` for a valid one; for a present value that
+/// `check` refuses (NaN, ±∞, negative, a non-positive interval: an absurd
+/// claim) the largest value, [`INPUT_SATURATION`], tagged
+/// [`Source::Invalid`], so that no such value ever gives a smaller radius
+/// than a large finite one (before, +∞ fell back to the 7.5 m bound while
+/// 1e300 m was kept); `None` when the input is absent.
+#[inline(always)]
+fn present(value: Option<(f64, Source)>, check: fn(f64) -> Option<f64>) -> Option<(f64, Source)> {
+    let (v, source) = value?;
+    Some(match check(v) {
+        Some(v) => (v, source),
+        None => (INPUT_SATURATION, Source::Invalid),
+    })
+}
+
 /// A velocity with both components finite, each clamped to
 /// `±INPUT_SATURATION`; `None` otherwise.
 #[inline(always)]
@@ -231,8 +247,9 @@ impl AircraftTerms {
     #[inline(always)]
     pub(crate) fn resolve_inline(profile: Profile, state: &AircraftState, params: &Parameters) -> Self {
         let bound_af = params.airframe_bound_m;
-        let given_af =
-            state.airframe.and_then(|a| valid(a.value.size_m).map(|s| (s, a.source, a.value.is_upper_bound)));
+        let given_af = state.airframe.and_then(|a| {
+            present(Some((a.value.size_m, a.source)), valid).map(|(s, source)| (s, source, a.value.is_upper_bound))
+        });
         let (airframe_m, af_src, af_ub) = match profile {
             Profile::Mac | Profile::Candidate2 | Profile::Candidate3 => {
                 given_af.unwrap_or((bound_af, Source::Fallback, true))
@@ -248,26 +265,21 @@ impl AircraftTerms {
         let (localization_m, loc_src) = match profile {
             Profile::Mac => (0.0, Source::Unused),
             Profile::RemoteId => (bound_loc, Source::Bound),
-            Profile::RemoteIdAccuracy => state
-                .accuracy_bound_m
-                .and_then(|a| valid(a.value).map(|v| (v, a.source)))
+            Profile::RemoteIdAccuracy => present(state.accuracy_bound_m.map(|a| (a.value, a.source)), valid)
                 .unwrap_or((bound_loc, Source::Fallback)),
-            Profile::Candidate1 | Profile::Candidate2 | Profile::Candidate3 => state
-                .sigma_h_m
-                .and_then(|s| valid(s.value).map(|v| (params.confidence_factor * v, s.source)))
-                .unwrap_or((bound_loc, Source::Fallback)),
+            Profile::Candidate1 | Profile::Candidate2 | Profile::Candidate3 => {
+                present(state.sigma_h_m.map(|s| (s.value, s.source)), valid)
+                    .map(|(v, source)| (params.confidence_factor * v, source))
+                    .unwrap_or((bound_loc, Source::Fallback))
+            }
         };
 
         let (speed_mps, speed_src, interval_s, interval_src) = if profile == Profile::Mac {
             (0.0, Source::Unused, 0.0, Source::Unused)
         } else {
-            let (v, vs) = state
-                .speed_mps
-                .and_then(|s| valid(s.value).map(|v| (v, s.source)))
+            let (v, vs) = present(state.speed_mps.map(|s| (s.value, s.source)), valid)
                 .unwrap_or((params.max_speed_mps, Source::Fallback));
-            let (dt, ds) = state
-                .interval_s
-                .and_then(|i| valid_positive(i.value).map(|v| (v, i.source)))
+            let (dt, ds) = present(state.interval_s.map(|i| (i.value, i.source)), valid_positive)
                 .unwrap_or((params.default_interval_s, Source::Fallback));
             (v, vs, dt, ds)
         };
@@ -468,16 +480,30 @@ pub(crate) mod tests {
         assert_eq!(r.sources.interval, Source::Fallback);
         assert_eq!(pair_radius(Profile::RemoteId, &bare, &bare, &P).radius_m, 190.5);
         assert_eq!(pair_radius(Profile::Mac, &bare, &bare, &P).radius_m, 7.5);
-        // Invalid values are missing values.
+        // Invalid values are the largest values, never smaller than a huge
+        // finite one (conservative at the edges).
         let bad = bare
             .with_speed(f64::NAN, Source::Location)
             .with_sigma_h(-1.0, Source::Extension)
             .with_airframe(f64::INFINITY, true, Source::Extension)
             .with_interval(0.0, Source::Extension)
             .with_accuracy_bound(f64::NAN, Source::Location);
+        let huge_all = bare
+            .with_speed(1e300, Source::Location)
+            .with_sigma_h(1e300, Source::Extension)
+            .with_airframe(1e300, true, Source::Extension)
+            .with_interval(1e300, Source::Extension)
+            .with_accuracy_bound(1e300, Source::Location);
         for p in Profile::ALL {
-            assert_eq!(pair_radius(p, &bad, &bad, &P), pair_radius(p, &bare, &bare, &P), "{p:?}");
+            let (r_bad, r_huge) = (pair_radius(p, &bad, &bad, &P), pair_radius(p, &huge_all, &huge_all, &P));
+            assert_eq!(r_bad.radius_m, r_huge.radius_m, "{p:?}");
+            assert!(r_bad.radius_m >= pair_radius(p, &bare, &bare, &P).radius_m, "{p:?}");
+            assert!(r_bad.radius_m.is_finite());
         }
+        let r = pair_radius(Profile::Candidate2, &bad, &bare, &P);
+        assert_eq!(r.sources.airframe, [Source::Invalid, Source::Fallback]);
+        assert_eq!(r.sources.localization, [Source::Invalid, Source::Fallback]);
+        assert_eq!(r.sources.interval, Source::Invalid);
         // A larger airframe than the bound is kept by the bound profiles.
         let big = bare.with_airframe(12.0, true, Source::Extension);
         let r = pair_radius(Profile::Candidate1, &big, &bare, &P);
@@ -636,6 +662,40 @@ pub(crate) mod tests {
                 prop_assert_eq!(r.mobility_m.to_bits(), rs.mobility_m.to_bits());
                 prop_assert!(r.radius_m >= mac, "{:?}: {} < r_MAC {}", p, r.radius_m, mac);
                 prop_assert!(r.mobility_m >= 0.0 && r.localization_m >= 0.0 && r.airframe_m >= 0.0);
+            }
+        }
+
+        /// Conservative at the edges: replacing any one input of `a` by a
+        /// non-finite or otherwise invalid value never gives a smaller radius
+        /// than replacing it by a huge finite one (1e300), nor than leaving it out.
+        #[test]
+        fn invalid_inputs_are_never_smaller(
+            a in any_state(),
+            b in any_state(),
+            which in 0usize..5,
+            bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(-1.0), Just(-f64::MAX)],
+        ) {
+            let set = |s: AircraftState, v: f64| match which {
+                0 => s.with_airframe(v, false, Source::Extension),
+                1 => s.with_sigma_h(v, Source::Extension),
+                2 => s.with_accuracy_bound(v, Source::Location),
+                3 => s.with_speed(v, Source::Location),
+                _ => s.with_interval(v, Source::Extension),
+            };
+            let mut absent = a;
+            match which {
+                0 => absent.airframe = None,
+                1 => absent.sigma_h_m = None,
+                2 => absent.accuracy_bound_m = None,
+                3 => absent.speed_mps = None,
+                _ => absent.interval_s = None,
+            }
+            for p in Profile::ALL {
+                let r_bad = pair_radius(p, &set(a, bad), &b, &P).radius_m;
+                let r_huge = pair_radius(p, &set(a, 1e300), &b, &P).radius_m;
+                let r_absent = pair_radius(p, &absent, &b, &P).radius_m;
+                prop_assert!(r_bad >= r_huge, "{:?} input {}: {} < {}", p, which, r_bad, r_huge);
+                prop_assert!(r_bad >= r_absent, "{:?} input {}: {} < {}", p, which, r_bad, r_absent);
             }
         }
 

@@ -27,6 +27,10 @@ pub enum Source {
     Fallback,
     /// The term is not part of this profile (e.g. MAC's localization term).
     Unused,
+    /// The input was present but invalid (NaN, infinite, negative, a
+    /// non-positive interval): taken as the largest value, so that it never
+    /// gives a smaller radius than a large finite input.
+    Invalid,
 }
 
 impl Source {
@@ -41,6 +45,7 @@ impl Source {
             Source::Bound => "bound",
             Source::Fallback => "fallback",
             Source::Unused => "unused",
+            Source::Invalid => "invalid",
         }
     }
 }
@@ -123,8 +128,9 @@ impl Velocity {
 /// One aircraft's state as the evaluator sees it. Every input is optional
 /// except the position; each carries its [`Source`].
 ///
-/// Invalid values (non-finite, negative, a non-positive interval) are treated
-/// as missing and replaced by the profile's bound. See `spec/unmac.md`.
+/// A missing value is replaced by the profile's bound; an invalid one
+/// (non-finite, negative, a non-positive interval) by the largest value the
+/// evaluator takes (`INPUT_SATURATION`, [`Source::Invalid`]). See `spec/unmac.md`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AircraftState {
     /// Horizontal position.
