@@ -26,6 +26,8 @@ pub mod codec;
 pub mod evaluation;
 pub mod receiving;
 pub mod transport;
+#[cfg(feature = "trust")]
+pub mod trust;
 
 // The codec's modules at the crate root, where they have always been.
 #[cfg(feature = "serde")]
