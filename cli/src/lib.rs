@@ -9,6 +9,8 @@ use ridx::json::{self as j, ErrorJson, MessageJson, MessagePackJson};
 use ridx::pack::{MessagePack, PackMode};
 use ridx::{EncodeError, Message, Payload, wire::until_nul};
 
+pub mod trust;
+
 /// Example messages the demo decodes: one of each type and a pack, as
 /// (description, bytes), built with the library's constructors.
 pub fn examples() -> Vec<(&'static str, Vec<u8>)> {

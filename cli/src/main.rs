@@ -56,6 +56,14 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Compute the radii under a receiver policy (conservative: only authenticated
+        /// claims shrink a radius; cooperative: plausible ones too), with each aircraft's
+        /// trust level and overridden inputs.
+        #[arg(long)]
+        policy: Option<String>,
+        /// Key file of trusted DRIP keys (lines `DET-hex public-key-hex`); implies --policy conservative.
+        #[arg(long)]
+        trusted_keys: Option<std::path::PathBuf>,
     },
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
@@ -68,6 +76,12 @@ enum Command {
         /// With --aircraft: JSON lines instead of a table.
         #[arg(long, requires = "aircraft")]
         json: bool,
+        /// With --aircraft: the policy whose overrides of each aircraft's claims are shown.
+        #[arg(long, requires = "aircraft", default_value = "conservative")]
+        policy: String,
+        /// With --aircraft: key file of trusted DRIP keys (lines `DET-hex public-key-hex`).
+        #[arg(long, requires = "aircraft")]
+        trusted_keys: Option<std::path::PathBuf>,
     },
     /// Decode the built-in example messages (what `ridx` does with no subcommand).
     Demo,
@@ -117,14 +131,34 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Command::Unmac { a, b, interval, json } => match cli::unmac(&a, &b, interval, json) {
-            Ok(text) => print_text(&text),
-            Err(e) => {
-                eprintln!("ridx unmac: {e}");
-                ExitCode::from(2)
+        Command::Unmac { a, b, interval, json, policy, trusted_keys } => {
+            let result = if policy.is_some() || trusted_keys.is_some() {
+                cli::trust::policy_from_name(policy.as_deref().unwrap_or("conservative")).and_then(|policy| {
+                    let trust = cli::trust::trust_from_key_file(trusted_keys.as_deref())?;
+                    cli::trust::unmac_with_policy(&a, &b, interval, policy, &trust, json)
+                })
+            } else {
+                cli::unmac(&a, &b, interval, json)
+            };
+            match result {
+                Ok(text) => print_text(&text),
+                Err(e) => {
+                    eprintln!("ridx unmac: {e}");
+                    ExitCode::from(2)
+                }
             }
-        },
-        Command::Capture { file, aircraft, json } => capture(&file, aircraft, json),
+        }
+        Command::Capture { file, aircraft, json, policy, trusted_keys } => {
+            let trust = cli::trust::policy_from_name(&policy)
+                .and_then(|p| Ok((p, cli::trust::trust_from_key_file(trusted_keys.as_deref())?)));
+            match trust {
+                Ok((policy, trust)) => capture(&file, aircraft, json, &trust, policy),
+                Err(e) => {
+                    eprintln!("ridx capture: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Command::Demo => {
             eprintln!("# ridx: built-in example messages, decoded (see README for the other subcommands)");
             let hex = cli::examples().into_iter().map(|(_, bytes)| ridx::json::hex(&bytes));
@@ -139,7 +173,13 @@ const PROGRESS_BAR_BYTES: u64 = 4 << 20;
 /// Record errors printed one by one before only the summary counts them.
 const ERRORS_SHOWN: u64 = 10;
 
-fn capture(path: &std::path::Path, by_aircraft: bool, json: bool) -> ExitCode {
+fn capture(
+    path: &std::path::Path,
+    by_aircraft: bool,
+    json: bool,
+    trust: &ridx::trust::Trust,
+    policy: ridx::evaluation::Policy,
+) -> ExitCode {
     use ridx::capture::CaptureReader;
     use std::io::IsTerminal;
 
@@ -203,9 +243,10 @@ fn capture(path: &std::path::Path, by_aircraft: bool, json: bool) -> ExitCode {
     let written = if !by_aircraft {
         Ok(())
     } else if json {
-        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::aircraft_json(a)))
+        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
     } else {
         write!(out, "{}", cli::aircraft_table(tracker.aircraft()))
+            .and_then(|()| write!(out, "{}", cli::trust::trust_table(tracker.aircraft(), trust)))
     };
     match written.and_then(|()| out.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return ExitCode::FAILURE,
