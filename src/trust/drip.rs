@@ -45,7 +45,9 @@
 
 use alloc::vec::Vec;
 
-use ed25519_dalek::{Signature, Signer, SigningKey, VerifyingKey};
+use ed25519_dalek::{Signature, Signer};
+/// The key types, for key files and for signing test traffic.
+pub use ed25519_dalek::{SigningKey, VerifyingKey};
 
 use crate::tracker::Aircraft;
 use crate::{AuthType, IdType};
