@@ -27,9 +27,9 @@ fn corpus_trust() -> Trust {
 }
 
 fn track_file(path: &Path) -> Tracker {
-    let mut reader = CaptureReader::open(path).unwrap();
+    let reader = CaptureReader::open(path).unwrap();
     let mut tracker = Tracker::new();
-    while let Some(packet) = reader.next() {
+    for packet in reader {
         let packet = packet.unwrap();
         if let Some(frame) = packet.remote_id() {
             tracker.receive_frame(packet.time.unwrap(), &frame);

@@ -273,7 +273,7 @@ pub fn check(aircraft: &Aircraft, keys: &TrustedKeys) -> Option<AuthCheck> {
     let wraps = |bytes: &[u8; 25]| wrapper.wrapped().any(|m| m == bytes);
     let location_covered = aircraft.location().is_some_and(|(l, _)| wraps(l.as_bytes()));
     let extension_covered = aircraft.latest_extension().is_none_or(|r| wraps(&r.message.encode()));
-    let in_window = !(time > EPOCH_2019_UNIX_S) || {
+    let in_window = time.partial_cmp(&EPOCH_2019_UNIX_S) != Some(core::cmp::Ordering::Greater) || {
         let since_2019 = time - EPOCH_2019_UNIX_S;
         f64::from(wrapper.valid_not_before) <= since_2019 && since_2019 <= f64::from(wrapper.valid_not_after)
     };

@@ -33,7 +33,6 @@ use crate::evaluation::overrides::{Contradiction, Correction, Input};
 pub use crate::evaluation::overrides::{Judged, Policy, TrustLevel};
 use crate::evaluation::params::CONFIDENCE_FACTOR;
 use crate::evaluation::projection::LocalFrame;
-use crate::extension::AirframeKind;
 use crate::message::{Message, MessageType};
 use crate::tracker::{Aircraft, Fix};
 use crate::{HorizontalAccuracy, IdType, VerticalAccuracy};
@@ -204,7 +203,7 @@ impl Tally {
 
     /// Severity `Note` for 1 ≤ count < `suspicious_at`, and so on; nothing for 0.
     fn finding(&self, suspicious_at: u32, spoofed_at: u32, address: Option<[u8; 6]>) -> Option<Finding> {
-        (self.count > 0).then(|| Finding {
+        (self.count > 0).then_some(Finding {
             check: self.check,
             severity: if self.count >= spoofed_at {
                 Severity::Spoofed
@@ -298,7 +297,7 @@ impl Trust {
         identity_findings(aircraft, &tracks, &mut findings);
         let corrections = claim_findings(aircraft, &mut findings);
         let covered = self.authentication_findings(aircraft, &mut findings);
-        findings.sort_by(|a, b| a.check.cmp(&b.check));
+        findings.sort_by_key(|f| f.check);
         Assessment { verdict: verdict(&findings, covered), findings, corrections }
     }
 
@@ -319,7 +318,7 @@ impl Trust {
         let mut clones = Vec::new();
         clone_findings(&tracks, &mut clones);
         findings.extend(clones.into_iter().filter(|f| f.address == Some(address)));
-        findings.sort_by(|a, b| a.check.cmp(&b.check));
+        findings.sort_by_key(|f| f.check);
         Some(Assessment { verdict: verdict(&findings, false), findings, corrections: [None; 6] })
     }
 
@@ -582,7 +581,6 @@ fn claim_findings(aircraft: &Aircraft, findings: &mut Vec<Finding>) -> [Option<C
         {
             findings.push(note(Check::AirframeAboveDeclaredBound, Severity::Suspicious, actual, bound, time));
             // The larger wins, whichever kind the latest extension declares.
-            let _ = body.airframe_kind() == AirframeKind::Actual;
             correct(Input::Airframe, actual, Contradiction::AirframeAboveDeclaredBound);
         }
     }
