@@ -425,7 +425,7 @@ fn physics_findings(points: &[physics::Point], address: Option<[u8; 6]>, finding
 
 /// The circular difference `a − b` of two times after the hour, in (−1800, 1800] s.
 fn circular(a: f64, b: f64) -> f64 {
-    let d = (a - b).rem_euclid(3600.0);
+    let d = physics::after_hour(a - b);
     if d > 1800.0 { d - 3600.0 } else { d }
 }
 

@@ -105,7 +105,7 @@ pub(crate) fn elapsed(a: &Point, b: &Point) -> Option<f64> {
     let received = b.time - a.time;
     let dt = match (a.timestamp, b.timestamp) {
         (Some(ta), Some(tb)) => {
-            let stamped = (tb - ta).rem_euclid(3600.0);
+            let stamped = after_hour(tb - ta);
             if stamped == 0.0 && a.position == b.position {
                 return None;
             }
@@ -114,6 +114,12 @@ pub(crate) fn elapsed(a: &Point, b: &Point) -> Option<f64> {
         _ => received,
     };
     (dt > 0.0 && dt <= MAX_STEP_S).then_some(dt)
+}
+
+/// `x` modulo one hour, in `[0, 3600)` s (`rem_euclid`, which `core` lacks).
+pub(crate) fn after_hour(x: f64) -> f64 {
+    let r = libm::fmod(x, 3600.0);
+    if r < 0.0 { r + 3600.0 } else { r }
 }
 
 fn norm(v: [f64; 2]) -> f64 {
