@@ -1676,4 +1676,30 @@ mod tests {
         }
         assert_eq!(tracker.aircraft().next().unwrap().identity_changes(), 2);
     }
+
+    #[test]
+    fn merged_history_is_the_newest_by_time() {
+        // Two transmitters, Locations interleaved in time, then one UAS ID merges them.
+        let mut tracker = Tracker::new();
+        for i in 0..12u16 {
+            let bytes = location(i, i32::from(i)).encode();
+            let address = if i % 2 == 0 { BLE_A } else { [9; 6] };
+            tracker.receive_frame(f64::from(i), &frame(Transport::BleLegacy, address, i as u8, &bytes));
+        }
+        let id = basic_id(b"SAME").encode();
+        tracker.receive_frame(20.0, &frame(Transport::BleLegacy, BLE_A, 50, &id));
+        tracker.receive_frame(20.1, &frame(Transport::BleLegacy, [9; 6], 50, &id));
+        assert_eq!(tracker.len(), 1);
+        let times: Vec<f64> = tracker.aircraft().next().unwrap().history().map(|f| f.time).collect();
+        assert_eq!(times, (0..12).map(f64::from).collect::<Vec<_>>());
+        // More than HISTORY after the merge: the oldest go first.
+        for i in 12..30u16 {
+            let bytes = location(i, i32::from(i)).encode();
+            tracker.receive_frame(f64::from(i) + 10.0, &frame(Transport::BleLegacy, BLE_A, i as u8, &bytes));
+        }
+        let times: Vec<f64> = tracker.aircraft().next().unwrap().history().map(|f| f.time).collect();
+        assert_eq!(times.len(), HISTORY);
+        assert_eq!(times.first(), Some(&24.0));
+        assert_eq!(times.last(), Some(&39.0));
+    }
 }
