@@ -1,5 +1,7 @@
 //! Codec throughput: decode and encode of every message type, and of a full
-//! 9-message pack.
+//! 9-message pack; a Location encoded from and decoded to physical values
+//! (the work the reference's `encodeLocationMessage` / `decodeLocationMessage`
+//! do), and a pack decoded with every message read.
 //!
 //! ```text
 //! cargo bench --bench codec -- --measurement-time 3
@@ -20,7 +22,11 @@ use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ridx::wire::Bytes;
-use ridx::{Authentication, BasicId, Location, Message, MessagePack, OperatorId, PackMode, SelfId, System};
+use ridx::{
+    Altitude, Angle, Authentication, BasicId, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed,
+    Location, LocationReserved, Message, MessagePack, OperatorId, PackMode, SelfId, SpeedAccuracy, Status, System,
+    TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+};
 
 /// Materialises `value` in memory and hands it to `black_box` by reference.
 #[inline(always)]
@@ -112,5 +118,162 @@ fn pack(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, messages, pack);
+/// The physical values a transmitter holds (an `ODID_Location_data`): every
+/// field the nine unit constructors take, plus the enumeration codes.
+#[derive(Clone, Copy)]
+struct PhysicalLocation {
+    status: Status,
+    height_type: HeightType,
+    direction_degrees: f32,
+    speed_horizontal_mps: f32,
+    speed_vertical_mps: f32,
+    latitude_degrees: f64,
+    longitude_degrees: f64,
+    altitude_baro_m: f32,
+    altitude_geo_m: f32,
+    height_m: f32,
+    horiz_accuracy: HorizontalAccuracy,
+    vert_accuracy: VerticalAccuracy,
+    baro_accuracy: VerticalAccuracy,
+    speed_accuracy: SpeedAccuracy,
+    timestamp_s: f32,
+    ts_accuracy: TimestampAccuracy,
+}
+
+/// Every field of a Location as a receiver reads it: physical values
+/// (`None`: the field's "unknown") and the enumeration codes.
+#[allow(dead_code)] // read through black_box only
+struct LocationValues {
+    status: u8,
+    height_type: u8,
+    direction_degrees: Option<f32>,
+    speed_horizontal_mps: Option<f32>,
+    speed_vertical_mps: Option<f32>,
+    latitude_degrees: f64,
+    longitude_degrees: f64,
+    altitude_baro_m: Option<f32>,
+    altitude_geo_m: Option<f32>,
+    height_m: Option<f32>,
+    horiz_accuracy: u8,
+    vert_accuracy: u8,
+    baro_accuracy: u8,
+    speed_accuracy: u8,
+    timestamp_s: Option<f32>,
+    ts_accuracy: u8,
+}
+
+/// The work `encodeLocationMessage` does: every physical value range-checked
+/// and rounded by its unit constructor, then written into the 25 bytes.
+#[inline(always)]
+fn encode_from_physical_values(p: &PhysicalLocation) -> Result<Bytes, EncodeError> {
+    Ok(Location::default()
+        .with_status(p.status)
+        .with_height_type(p.height_type)
+        .with_direction(Direction::from_degrees(p.direction_degrees)?)
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(p.speed_horizontal_mps)?)
+        .with_speed_vertical(VerticalSpeed::from_metres_per_second(p.speed_vertical_mps)?)
+        .with_latitude(Angle::latitude("latitude", p.latitude_degrees)?)
+        .with_longitude(Angle::longitude("longitude", p.longitude_degrees)?)
+        .with_altitude_baro(Altitude::from_metres("altitude_baro", p.altitude_baro_m)?)
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", p.altitude_geo_m)?)
+        .with_height(Altitude::from_metres("height", p.height_m)?)
+        .with_horiz_accuracy(p.horiz_accuracy)
+        .with_vert_accuracy(p.vert_accuracy)
+        .with_baro_accuracy(p.baro_accuracy)
+        .with_speed_accuracy(p.speed_accuracy)
+        .with_timestamp(TenthsAfterHour::from_seconds(p.timestamp_s)?)
+        .with_ts_accuracy(p.ts_accuracy)
+        .encode())
+}
+
+/// Every field of a decoded Location as a physical value or a code.
+#[inline(always)]
+fn physical_values(m: &Location) -> LocationValues {
+    LocationValues {
+        status: m.status().code(),
+        height_type: m.height_type().code(),
+        direction_degrees: m.direction().degrees(),
+        speed_horizontal_mps: m.speed_horizontal().metres_per_second(),
+        speed_vertical_mps: m.speed_vertical().metres_per_second(),
+        latitude_degrees: m.latitude().degrees(),
+        longitude_degrees: m.longitude().degrees(),
+        altitude_baro_m: m.altitude_baro().metres(),
+        altitude_geo_m: m.altitude_geo().metres(),
+        height_m: m.height().metres(),
+        horiz_accuracy: m.horiz_accuracy().code(),
+        vert_accuracy: m.vert_accuracy().code(),
+        baro_accuracy: m.baro_accuracy().code(),
+        speed_accuracy: m.speed_accuracy().code(),
+        timestamp_s: m.timestamp().seconds(),
+        ts_accuracy: m.ts_accuracy().code(),
+    }
+}
+
+/// Decode to physical values (what `decodeLocationMessage` does), the lazy
+/// decode alone (bytes checked, values deferred), and encode from physical
+/// values (what `encodeLocationMessage` does).
+fn location_physical(c: &mut Criterion) {
+    let bytes = message(LOCATION);
+    let decoded = Location::decode(&bytes).expect("vector decodes");
+    let metres = |a: Altitude| a.metres().unwrap_or(-1000.0);
+    let physical = PhysicalLocation {
+        status: decoded.status(),
+        height_type: decoded.height_type(),
+        direction_degrees: decoded.direction().degrees().expect("known"),
+        speed_horizontal_mps: decoded.speed_horizontal().metres_per_second().expect("known"),
+        speed_vertical_mps: decoded.speed_vertical().metres_per_second().expect("known"),
+        latitude_degrees: decoded.latitude().degrees(),
+        longitude_degrees: decoded.longitude().degrees(),
+        altitude_baro_m: metres(decoded.altitude_baro()),
+        altitude_geo_m: metres(decoded.altitude_geo()),
+        height_m: metres(decoded.height()),
+        horiz_accuracy: decoded.horiz_accuracy(),
+        vert_accuracy: decoded.vert_accuracy(),
+        baro_accuracy: decoded.baro_accuracy(),
+        speed_accuracy: decoded.speed_accuracy(),
+        timestamp_s: decoded.timestamp().seconds().expect("known"),
+        ts_accuracy: decoded.ts_accuracy(),
+    };
+    let encoded = encode_from_physical_values(&physical).expect("in range");
+    let without_reserved = decoded.with_reserved(LocationReserved::default()).encode();
+    assert_eq!(encoded, without_reserved, "the physical values re-encode to the vector's bytes");
+    let mut group = c.benchmark_group("location");
+    group.bench_function("encode_from_physical_values", |b| {
+        b.iter(|| keep(encode_from_physical_values(black_box(&physical))))
+    });
+    group.bench_function("decode_to_physical_values", |b| {
+        b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| physical_values(&m))))
+    });
+    group.bench_function("decode_lazy (bytes checked, values deferred)", |b| {
+        b.iter(|| keep(Location::decode(black_box(&bytes))))
+    });
+    group.finish();
+
+    // The top-level decoder against the one-message decoder, on one Location.
+    let mut group = c.benchmark_group("decode");
+    group.bench_function("ridx_decode_one_location", |b| b.iter(|| keep(ridx::decode(black_box(&bytes[..])))));
+    group.bench_function("message_decode_one_location", |b| b.iter(|| keep(Message::decode(black_box(&bytes)))));
+    group.finish();
+}
+
+/// A receiver's work on a 9-message pack: decode it, build every message,
+/// and read the Location's physical values.
+fn pack9_every_message(c: &mut Criterion) {
+    let bytes = unhex(PACK_9);
+    let mut group = c.benchmark_group("pack9");
+    group.bench_function("decode_every_message_and_location_values", |b| {
+        b.iter(|| {
+            let Ok(pack) = MessagePack::decode(black_box(&bytes), PackMode::Lenient) else { return };
+            for message in pack.messages() {
+                if let Message::Location(location) = &message {
+                    keep(physical_values(location));
+                }
+                keep(message);
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, messages, pack, location_physical, pack9_every_message);
 criterion_main!(benches);

@@ -258,6 +258,7 @@ impl Message {
     }
 
     /// Decodes one message from a slice that must be exactly 25 bytes.
+    #[inline]
     pub fn decode_slice(bytes: &[u8]) -> Result<Self, DecodeError> {
         let array: &Bytes =
             bytes.try_into().map_err(|_| DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: bytes.len() })?;
@@ -347,12 +348,25 @@ pub enum Payload {
 /// Decodes a single message (exactly 25 bytes) or a message pack (type 0xF:
 /// 3 + 25·n bytes, trailing padding ignored). Packs are decoded in lenient
 /// mode, as a receiver wants; use [`MessagePack::decode`] to choose.
+///
+/// A single message is decoded in line (the work of [`Message::decode`] and
+/// a length check); a pack, or nothing, goes out of line, so the single
+/// message path does not carry the pack decoder with it.
+#[inline]
 pub fn decode(bytes: &[u8]) -> Result<Payload, DecodeError> {
-    match bytes.first() {
-        None => Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: 0 }),
-        Some(byte0) if byte0 >> 4 == 0xF => MessagePack::decode(bytes, PackMode::Lenient).map(Payload::Pack),
-        Some(_) => Message::decode_slice(bytes).map(Payload::Message),
+    match bytes {
+        [byte0, ..] if byte0 >> 4 != crate::pack::MESSAGE_TYPE => Message::decode_slice(bytes).map(Payload::Message),
+        _ => decode_pack_or_nothing(bytes),
     }
+}
+
+/// [`decode`] of a pack (type 0xF) or of no bytes at all.
+#[inline(never)]
+fn decode_pack_or_nothing(bytes: &[u8]) -> Result<Payload, DecodeError> {
+    if bytes.is_empty() {
+        return Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: 0 });
+    }
+    MessagePack::decode(bytes, PackMode::Lenient).map(Payload::Pack)
 }
 
 #[cfg(test)]

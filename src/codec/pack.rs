@@ -132,7 +132,9 @@ impl MessagePack {
         for (slot, m) in bytes.iter_mut().zip(messages) {
             *slot = m.message_type().code();
         }
-        check_content(&bytes[..messages.len()]).map_err(|(index, reason)| EncodeError::BadPack { index, reason })?;
+        // new_lenient refused more than nine; the min says so to the optimiser (no panic path).
+        check_content(&bytes[..messages.len().min(MAX_MESSAGES)])
+            .map_err(|(index, reason)| EncodeError::BadPack { index, reason })?;
         Ok(pack)
     }
 
@@ -143,14 +145,15 @@ impl MessagePack {
             let count = messages.len().min(255) as u8;
             return Err(EncodeError::BadPack { index: None, reason: PackError::MessageCount { count } });
         }
-        let mut pack = Self::EMPTY;
-        for ((kind, slot), m) in pack.kinds.iter_mut().zip(&mut pack.slots).zip(messages) {
-            *kind = Some(m.kind());
-            *slot = m.encode();
-        }
-        pack.len = messages.len() as u8;
-        pack.present = (messages.len() * MESSAGE_SIZE) as u8;
-        Ok(pack)
+        // Built in place, slot by slot (not copied from `EMPTY`, which a
+        // firmware image would carry as 237 bytes of constants).
+        Ok(Self {
+            protocol_version: ProtocolVersion::F3411_22,
+            len: messages.len() as u8,
+            present: (messages.len() * MESSAGE_SIZE) as u8,
+            kinds: core::array::from_fn(|i| messages.get(i).map(Message::kind)),
+            slots: core::array::from_fn(|i| messages.get(i).map_or([0; MESSAGE_SIZE], Message::encode)),
+        })
     }
 
     /// Decodes a pack from `bytes` (3 + 25·n bytes; trailing padding, as in
@@ -225,6 +228,8 @@ impl MessagePack {
     /// Slot `i` (< `len`) as a value.
     #[inline]
     fn slot(&self, i: usize) -> PackEntry {
+        // i < len ≤ 9; the min proves it to the optimiser (no panic path).
+        let i = i.min(MAX_MESSAGES - 1);
         match self.kinds[i] {
             Some(kind) => PackEntry::Message(Message::from_checked(kind, &self.slots[i])),
             None => {
@@ -240,7 +245,9 @@ impl MessagePack {
         bytes[0] = (MESSAGE_TYPE << 4) | self.protocol_version.code();
         bytes[field::SINGLE_MESSAGE_SIZE] = MESSAGE_SIZE as u8;
         bytes[field::MSG_PACK_SIZE] = self.len;
-        let messages = self.slots[..self.len()].as_flattened();
+        // len ≤ 9 by construction; the min proves it to the optimiser, so
+        // neither slice below has a panic path (the firmware image checks).
+        let messages = self.slots[..self.len().min(MAX_MESSAGES)].as_flattened();
         let len = field::MESSAGES + messages.len();
         bytes[field::MESSAGES..len].copy_from_slice(messages);
         EncodedPack { bytes, len }
@@ -327,11 +334,22 @@ fn decode_slots(
     let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
     let whole = &whole[..whole.len().min(header.count)];
     classify(whole, mode, kinds)?;
-    slots[..whole.len()].copy_from_slice(whole);
+    // Slot by slot, each a fixed-size copy, rather than `copy_from_slice` of
+    // the used ones: the firmware image (opt-level s) keeps that function's
+    // length-mismatch panic out of line, and this links no panic at all.
+    for (i, slot) in slots.iter_mut().enumerate() {
+        if let Some(message) = whole.get(i) {
+            *slot = *message;
+        }
+    }
     if whole.len() < header.count {
         kinds[whole.len()..header.count].fill(None);
         slots[whole.len()..header.count].fill([0; MESSAGE_SIZE]);
-        slots[whole.len()][..rest.len()].copy_from_slice(rest);
+        if let Some(cut_short) = slots.get_mut(whole.len()) {
+            for (to, from) in cut_short.iter_mut().zip(rest) {
+                *to = *from;
+            }
+        }
     }
     Ok(header)
 }
@@ -454,7 +472,8 @@ pub struct EncodedPack {
 impl EncodedPack {
     /// The encoded bytes, 3 + 25·n.
     pub fn as_bytes(&self) -> &[u8] {
-        &self.bytes[..self.len]
+        // len ≤ MAX_SIZE by construction; the min spares the panic path.
+        &self.bytes[..self.len.min(MAX_SIZE)]
     }
 
     /// The whole 228-byte pack area, zero-padded (as sent on BLE 5).

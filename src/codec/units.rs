@@ -8,47 +8,133 @@
 
 use crate::error::EncodeError;
 
-/// `roundf`: round to nearest, half away from zero, in binary32.
-#[inline]
-pub(crate) fn round_f32(x: f32) -> f32 {
-    // |x| ≥ 2^23 is already an integer (or NaN/inf, never passed here).
-    if x.is_nan() || x.abs() >= 8_388_608.0 {
-        return x;
-    }
-    let truncated = x as i32 as f32;
-    let fraction = x - truncated; // exact for |x| < 2^23
-    if fraction >= 0.5 {
-        truncated + 1.0
-    } else if fraction <= -0.5 {
-        truncated - 1.0
+/// 2^23: added to a binary32 in [0, 2^23), it leaves the value rounded to an
+/// integer (ties to even, the FPU's default mode) in the low significand bits.
+const ROUNDING_F32: f32 = 8_388_608.0;
+
+/// `roundf` of `x` as an integer: to nearest, half away from zero, for
+/// |x| < 2^22 (every caller's range check bounds it far below).
+///
+/// `x + 1.5·2^23` lies in [2^23, 2^24), where the spacing is 1: the sum is
+/// `x` rounded to an integer (ties to even) and its bits minus the bits of
+/// 1.5·2^23 are that integer. `x − that integer` is exact, and is ±½ only at
+/// a tie; a tie rounded toward zero is moved one away from it. No
+/// float-to-integer conversion (and so none of Rust's saturation code);
+/// single precision only, so a Cortex-M4F does it in its FPU. Tests hold it
+/// equal to `f32::round`.
+#[inline(always)]
+pub(crate) fn round_f32(x: f32) -> i32 {
+    const MAGIC: f32 = 1.5 * ROUNDING_F32;
+    let shifted = x + MAGIC;
+    let nearest_even = shifted.to_bits() as i32 - MAGIC.to_bits() as i32;
+    let remainder = x - (shifted - MAGIC);
+    nearest_even + (remainder == 0.5 && x > 0.0) as i32 - (remainder == -0.5 && x < 0.0) as i32
+}
+
+/// [`round_f32`] of an `x` the caller has checked is in [0, 2^23) (one
+/// comparison fewer: a tie is always rounded down to even or already up).
+#[inline(always)]
+pub(crate) fn round_nonnegative_f32(x: f32) -> i32 {
+    let shifted = x + ROUNDING_F32;
+    let nearest_even = shifted.to_bits() as i32 - ROUNDING_F32.to_bits() as i32;
+    nearest_even + (x - (shifted - ROUNDING_F32) == 0.5) as i32
+}
+
+/// `round` (binary64, half away from zero) of `x` as an integer, for
+/// |x| < 2^31, from the bits alone: integer shifts and one add, no floating
+/// point (a Cortex-M4F has no double-precision unit; this spares it the
+/// soft-float conversion and comparison routines).
+///
+/// |x| = m·2^(e−52) with the 53-bit significand m; adding half of the last
+/// kept bit and shifting it out is floor(|x| + ½), the magnitude rounded half
+/// away from zero. |x| < 2^31 gives e ≤ 30, so the shift is ≥ 22 (a caller's
+/// range check ensures it); it is capped at 63, where every |x| < ½ (zero
+/// included) gives 0.
+#[inline(always)]
+pub(crate) fn round_f64(x: f64) -> i32 {
+    const SIGNIFICAND: u64 = (1 << 52) - 1;
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7FF) as i32 - 1023;
+    let significand = (bits & SIGNIFICAND) | (1 << 52);
+    let shift = (52 - exponent).min(63) as u32;
+    let magnitude = ((significand + (1 << (shift - 1))) >> shift) as i32;
+    if bits >> 63 != 0 { -magnitude } else { magnitude }
+}
+
+/// |x| ≤ `limit` (a positive finite constant) from the bits: positive
+/// binary64 values order as their bit patterns, and a NaN's or an
+/// infinity's magnitude bits are above every finite value's.
+#[inline(always)]
+fn within_f64(x: f64, limit: f64) -> bool {
+    x.to_bits() & !(1 << 63) <= limit.to_bits()
+}
+
+/// True unless `x` is NaN or infinite, from the bits (no float comparison).
+fn is_finite_f64(x: f64) -> bool {
+    const EXPONENT: u64 = 0x7FF << 52;
+    x.to_bits() & EXPONENT != EXPONENT
+}
+
+/// `x` as binary64, exactly (as `x as f64`), built from its bits: the
+/// refusals carry f64 values, and this keeps the soft-float `__aeabi_f2d`
+/// out of a Cortex-M4F image (tests hold it equal to `as f64` for every
+/// exponent, subnormals included).
+fn widen(x: f32) -> f64 {
+    let bits = x.to_bits();
+    let sign = u64::from(bits >> 31) << 63;
+    let exponent = (bits >> 23) & 0xFF;
+    let fraction = u64::from(bits & 0x7F_FFFF);
+    let magnitude = match exponent {
+        0 if fraction == 0 => 0,
+        // Subnormal: fraction·2^−149; its top bit p becomes the implicit one.
+        0 => {
+            let top = 63 - fraction.leading_zeros();
+            let exponent = u64::from(top) + 1023 - 149;
+            (exponent << 52) | ((fraction << (52 - top)) & ((1 << 52) - 1))
+        }
+        0xFF => (0x7FF << 52) | (fraction << 29),
+        _ => ((u64::from(exponent) + 1023 - 127) << 52) | (fraction << 29),
+    };
+    f64::from_bits(sign | magnitude)
+}
+
+/// The refusal of a binary32 `x` outside [`min`, `max`] (NaN and infinities
+/// included): `NotFinite` or `OutOfRange`. Out of line and cold, so each
+/// constructor's checked path is one range test.
+#[cold]
+#[inline(never)]
+fn refused_f32(field: &'static str, x: f32, min: f32, max: f32, unknown: Option<f32>) -> EncodeError {
+    if x.is_finite() {
+        EncodeError::OutOfRange {
+            field,
+            value: widen(x),
+            min: widen(min),
+            max: widen(max),
+            unknown: unknown.map(widen),
+        }
     } else {
-        truncated
+        EncodeError::NotFinite { field }
     }
 }
 
-/// `round`: round to nearest, half away from zero, in binary64.
-#[inline]
-pub(crate) fn round_f64(x: f64) -> f64 {
-    if x.is_nan() || x.abs() >= 4_503_599_627_370_496.0 {
-        return x;
-    }
-    let truncated = x as i64 as f64;
-    let fraction = x - truncated;
-    if fraction >= 0.5 {
-        truncated + 1.0
-    } else if fraction <= -0.5 {
-        truncated - 1.0
+/// Outside the range: `Ok` for exactly the field's "unknown" sentinel,
+/// else [`refused_f32`]. One cold function for every constructor that has
+/// a sentinel (a firmware image carries it once).
+#[cold]
+#[inline(never)]
+fn unknown_or_refused(field: &'static str, x: f32, min: f32, max: f32, unknown: f32) -> Result<(), EncodeError> {
+    if x == unknown { Ok(()) } else { Err(refused_f32(field, x, min, max, Some(unknown))) }
+}
+
+/// [`refused_f32`] for a binary64 latitude or longitude.
+#[cold]
+#[inline(never)]
+fn refused_f64(field: &'static str, x: f64, limit: f64) -> EncodeError {
+    if is_finite_f64(x) {
+        EncodeError::OutOfRange { field, value: x, min: -limit, max: limit, unknown: None }
     } else {
-        truncated
+        EncodeError::NotFinite { field }
     }
-}
-
-fn finite32(field: &'static str, x: f32) -> Result<f32, EncodeError> {
-    if x.is_finite() { Ok(x) } else { Err(EncodeError::NotFinite { field }) }
-}
-
-fn finite64(field: &'static str, x: f64) -> Result<f64, EncodeError> {
-    if x.is_finite() { Ok(x) } else { Err(EncodeError::NotFinite { field }) }
 }
 
 fn range_error(field: &'static str, value: f64, min: f64, max: f64, unknown: Option<f64>) -> EncodeError {
@@ -68,22 +154,25 @@ pub type Longitude = Angle;
 
 impl Angle {
     /// Latitude from degrees in [-90, 90]: `round(deg·1e7)` in binary64, as `encodeLatLon`.
+    #[inline]
     pub fn latitude(field: &'static str, degrees: f64) -> Result<Self, EncodeError> {
         Self::checked(field, degrees, 90.0)
     }
 
     /// Longitude from degrees in [-180, 180].
+    #[inline]
     pub fn longitude(field: &'static str, degrees: f64) -> Result<Self, EncodeError> {
         Self::checked(field, degrees, 180.0)
     }
 
+    #[inline(always)]
     fn checked(field: &'static str, degrees: f64, limit: f64) -> Result<Self, EncodeError> {
-        let degrees = finite64(field, degrees)?;
-        if !(-limit..=limit).contains(&degrees) {
-            return Err(range_error(field, degrees, -limit, limit, None));
+        // One test refuses NaN, infinities and values outside ±limit.
+        if !within_f64(degrees, limit) {
+            return Err(refused_f64(field, degrees, limit));
         }
         // |round(180·1e7)| = 1.8e9 < 2^31: no clamp is ever reached.
-        Ok(Self(round_f64(degrees * 1e7) as i32))
+        Ok(Self(round_f64(degrees * 1e7)))
     }
 
     /// The raw value, 1e-7 degree.
@@ -97,6 +186,7 @@ impl Angle {
     }
 
     /// Degrees, as `decodeLatLon` (`raw / 1e7` in binary64).
+    #[inline]
     pub fn degrees(self) -> f64 {
         self.0 as f64 / 10_000_000.0
     }
@@ -118,13 +208,15 @@ impl Altitude {
 
     /// From metres in [−1000, 31767.5]: `roundf((m + 1000) / 0.5)` in binary32,
     /// as `encodeAltitude`.
+    #[inline]
     pub fn from_metres(field: &'static str, metres: f32) -> Result<Self, EncodeError> {
-        let metres = finite32(field, metres)?;
+        // NaN fails the range test too; the refusal says which it was.
         if !(Self::MIN_METRES..=Self::MAX_METRES).contains(&metres) {
-            return Err(range_error(field, metres as f64, Self::MIN_METRES as f64, Self::MAX_METRES as f64, None));
+            return Err(refused_f32(field, metres, Self::MIN_METRES, Self::MAX_METRES, None));
         }
-        let raw = round_f32((metres + 1000.0) / 0.5);
-        Ok(Self(raw.clamp(0.0, 65535.0) as u16))
+        // m + 1000 ≥ 0 and ≤ 32767.5, so the rounded value is in 0..=65535
+        // (the reference's clamp is never reached); / 0.5 is exact.
+        Ok(Self(round_nonnegative_f32((metres + 1000.0) / 0.5) as u16))
     }
 
     /// The raw value.
@@ -138,11 +230,13 @@ impl Altitude {
     }
 
     /// Metres (`raw·0.5 − 1000` in binary32), or `None` when unknown.
+    #[inline]
     pub fn metres(self) -> Option<f32> {
         if self.0 == 0 { None } else { Some(self.wire_metres()) }
     }
 
     /// Metres including the sentinel: −1000 when unknown (the reference's float).
+    #[inline]
     pub fn wire_metres(self) -> f32 {
         self.0 as f32 * 0.5 - 1000.0
     }
@@ -165,14 +259,11 @@ impl HorizontalSpeed {
     pub const MAX_METRES_PER_SECOND: f32 = 254.25;
 
     /// From m/s in [0, 254.25] or exactly 255 (unknown), as `encodeSpeedHorizontal`.
+    #[inline]
     pub fn from_metres_per_second(metres_per_second: f32) -> Result<Self, EncodeError> {
-        const FIELD: &str = "speed_horizontal";
-        let speed = finite32(FIELD, metres_per_second)?;
-        if speed == 255.0 {
-            return Ok(Self::UNKNOWN);
-        }
+        let speed = metres_per_second;
         if !(0.0..=Self::MAX_METRES_PER_SECOND).contains(&speed) {
-            return Err(range_error(FIELD, speed as f64, 0.0, 254.25, Some(255.0)));
+            return Self::outside_range(speed);
         }
         // The reference adds 0.5 and truncates here (not roundf); for
         // non-negative values that is half away from zero too, and this
@@ -180,9 +271,18 @@ impl HorizontalSpeed {
         if speed <= 255.0 * 0.25 {
             Ok(Self { raw: (speed / 0.25 + 0.5) as u8, multiplier: false })
         } else {
-            let raw = ((speed - 255.0 * 0.25) / 0.75 + 0.5) as i32;
-            Ok(Self { raw: raw.clamp(0, 255) as u8, multiplier: true })
+            // The reference divides by 0.75; multiplying by 4/3 gives the
+            // same raw byte for every binary32 in (63.75, 254.25] (a test
+            // tries all 16.7 million) at a fraction of a division's cost.
+            // At most 254, so no clamp.
+            Ok(Self { raw: ((speed - 255.0 * 0.25) * (4.0 / 3.0) + 0.5) as u8, multiplier: true })
         }
+    }
+
+    /// `from_metres_per_second` outside [0, 254.25]: the sentinel 255 or a refusal.
+    #[inline(always)]
+    fn outside_range(speed: f32) -> Result<Self, EncodeError> {
+        unknown_or_refused("speed_horizontal", speed, 0.0, Self::MAX_METRES_PER_SECOND, 255.0).map(|()| Self::UNKNOWN)
     }
 
     /// From the raw byte and the multiplier bit.
@@ -201,11 +301,13 @@ impl HorizontalSpeed {
     }
 
     /// m/s, or `None` when unknown.
+    #[inline]
     pub fn metres_per_second(self) -> Option<f32> {
         if self == Self::UNKNOWN { None } else { Some(self.wire_metres_per_second()) }
     }
 
     /// m/s including the sentinel (255 when unknown), as `decodeSpeedHorizontal`.
+    #[inline]
     pub fn wire_metres_per_second(self) -> f32 {
         if self.multiplier { self.raw as f32 * 0.75 + 255.0 * 0.25 } else { self.raw as f32 * 0.25 }
     }
@@ -223,16 +325,20 @@ impl VerticalSpeed {
     pub const MAX_METRES_PER_SECOND: f32 = 62.0;
 
     /// From m/s in [−62, 62] or exactly 63 (unknown): `roundf(v / 0.5)`.
+    #[inline]
     pub fn from_metres_per_second(metres_per_second: f32) -> Result<Self, EncodeError> {
-        const FIELD: &str = "speed_vertical";
-        let speed = finite32(FIELD, metres_per_second)?;
-        if speed == 63.0 {
-            return Ok(Self::UNKNOWN);
+        let speed = metres_per_second;
+        if !(-Self::MAX_METRES_PER_SECOND..=Self::MAX_METRES_PER_SECOND).contains(&speed) {
+            return Self::outside_range(speed);
         }
-        if !(-62.0..=62.0).contains(&speed) {
-            return Err(range_error(FIELD, speed as f64, -62.0, 62.0, Some(63.0)));
-        }
-        Ok(Self(round_f32(speed / 0.5).clamp(-128.0, 127.0) as i8))
+        // |v / 0.5| ≤ 124 (exact): the reference's clamp to i8 is never reached.
+        Ok(Self(round_f32(speed / 0.5) as i8))
+    }
+
+    /// `from_metres_per_second` outside [−62, 62]: the sentinel 63 or a refusal.
+    #[inline(always)]
+    fn outside_range(speed: f32) -> Result<Self, EncodeError> {
+        unknown_or_refused("speed_vertical", speed, -62.0, 62.0, 63.0).map(|()| Self::UNKNOWN)
     }
 
     /// From the raw byte.
@@ -246,11 +352,13 @@ impl VerticalSpeed {
     }
 
     /// m/s, or `None` when unknown.
+    #[inline]
     pub fn metres_per_second(self) -> Option<f32> {
         if self == Self::UNKNOWN { None } else { Some(self.wire_metres_per_second()) }
     }
 
     /// m/s including the sentinel.
+    #[inline]
     pub fn wire_metres_per_second(self) -> f32 {
         self.0 as f32 * 0.5
     }
@@ -271,24 +379,23 @@ impl Direction {
 
     /// From degrees in [0, 360] or exactly 361 (unknown), as `encodeDirection`:
     /// `roundf`, 360 → 0, below 180 east, otherwise west with raw = d − 180.
+    #[inline]
     pub fn from_degrees(degrees: f32) -> Result<Self, EncodeError> {
-        const FIELD: &str = "direction";
-        let degrees = finite32(FIELD, degrees)?;
-        if degrees == 361.0 {
-            return Ok(Self::UNKNOWN);
-        }
         if !(0.0..=360.0).contains(&degrees) {
-            return Err(range_error(FIELD, degrees as f64, 0.0, 360.0, Some(361.0)));
+            return Self::outside_range(degrees);
         }
-        let mut rounded = round_f32(degrees) as u16;
-        if rounded == 360 {
-            rounded = 0;
-        }
-        Ok(if rounded < 180 {
-            Self { raw: rounded as u8, west: false }
-        } else {
-            Self { raw: (rounded - 180) as u8, west: true }
-        })
+        // 0..=360, then 360 → 0; no branch: selects the compiler turns into
+        // conditional moves.
+        let rounded = round_nonnegative_f32(degrees);
+        let rounded = if rounded == 360 { 0 } else { rounded };
+        let west = rounded >= 180;
+        Ok(Self { raw: (rounded - if west { 180 } else { 0 }) as u8, west })
+    }
+
+    /// `from_degrees` outside [0, 360]: the sentinel 361 or a refusal.
+    #[inline(always)]
+    fn outside_range(degrees: f32) -> Result<Self, EncodeError> {
+        unknown_or_refused("direction", degrees, 0.0, 360.0, 361.0).map(|()| Self::UNKNOWN)
     }
 
     /// From the raw byte and the E/W bit.
@@ -309,11 +416,13 @@ impl Direction {
     /// Degrees, or `None` when unknown. Values above 360 other than 361 can
     /// be on the wire (raw up to 255 with the W bit: 435°); they are returned
     /// as they are, as the reference does.
+    #[inline]
     pub fn degrees(self) -> Option<f32> {
         if self == Self::UNKNOWN { None } else { Some(self.wire_degrees()) }
     }
 
     /// Degrees including the sentinel.
+    #[inline]
     pub fn wire_degrees(self) -> f32 {
         self.raw as f32 + if self.west { 180.0 } else { 0.0 }
     }
@@ -329,16 +438,20 @@ impl TenthsAfterHour {
     pub const UNKNOWN: Self = Self(0xFFFF);
 
     /// From seconds in [0, 3600] or exactly 65535 (unknown): `roundf(s·10)`.
+    #[inline]
     pub fn from_seconds(seconds: f32) -> Result<Self, EncodeError> {
-        const FIELD: &str = "timestamp";
-        let seconds = finite32(FIELD, seconds)?;
-        if seconds == 65535.0 {
-            return Ok(Self::UNKNOWN);
-        }
         if !(0.0..=3600.0).contains(&seconds) {
-            return Err(range_error(FIELD, seconds as f64, 0.0, 3600.0, Some(65535.0)));
+            return Self::outside_range(seconds);
         }
-        Ok(Self(round_f32(seconds * 10.0).clamp(0.0, 36000.0) as u16))
+        // s·10 ≤ 36000 (rounding is monotonic and 36000 is exact): the
+        // reference's clamp is never reached.
+        Ok(Self(round_nonnegative_f32(seconds * 10.0) as u16))
+    }
+
+    /// `from_seconds` outside [0, 3600]: the sentinel 65535 or a refusal.
+    #[inline(always)]
+    fn outside_range(seconds: f32) -> Result<Self, EncodeError> {
+        unknown_or_refused("timestamp", seconds, 0.0, 3600.0, 65535.0).map(|()| Self::UNKNOWN)
     }
 
     /// From the raw value.
@@ -353,9 +466,21 @@ impl TenthsAfterHour {
 
     /// Seconds after the hour, or `None` when unknown. Raw values above 36000
     /// are returned as they are (`raw / 10`), as the reference does.
+    #[inline]
     pub fn seconds(self) -> Option<f32> {
-        if self == Self::UNKNOWN { None } else { Some(self.0 as f32 / 10.0) }
+        if self == Self::UNKNOWN { None } else { Some(tenths_to_seconds(self.0)) }
     }
+}
+
+/// `raw / 10.0f` in binary32 without the division: whole seconds plus the
+/// tenths' own binary32 value. A test holds it equal to the division for
+/// every u16; the integer division by 10 is a multiply and a shift.
+#[inline(always)]
+fn tenths_to_seconds(raw: u16) -> f32 {
+    /// `t / 10.0f` for t in 0..10.
+    const TENTHS: [f32; 10] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
+    let (whole, tenths) = (raw / 10, usize::from(raw % 10));
+    whole as f32 + TENTHS.get(tenths).copied().unwrap_or(0.0)
 }
 
 /// Operating area radius, 10 m steps (System byte 12).
@@ -412,14 +537,57 @@ mod tests {
 
     #[test]
     fn rounding_is_half_away_from_zero() {
-        assert_eq!(round_f32(0.5), 1.0);
-        assert_eq!(round_f32(-0.5), -1.0);
-        assert_eq!(round_f32(1.4999999), 1.0);
-        assert_eq!(round_f32(2.5), 3.0);
-        assert_eq!(round_f64(0.5), 1.0);
-        assert_eq!(round_f64(-1.5), -2.0);
-        assert_eq!(round_f64(0.49999999999999994), 0.0);
-        assert_eq!(round_f64(-2.5), -3.0);
+        assert_eq!(round_f32(0.5), 1);
+        assert_eq!(round_f32(-0.5), -1);
+        assert_eq!(round_f32(1.4999999), 1);
+        assert_eq!(round_f32(2.5), 3);
+        assert_eq!(round_f32(0.49999997), 0);
+        assert_eq!(round_nonnegative_f32(0.49999997), 0);
+        assert_eq!(round_nonnegative_f32(8_388_607.5), 8_388_608);
+        assert_eq!(round_f32(-4_194_303.5), -4_194_304);
+        assert_eq!(round_f64(0.5), 1);
+        assert_eq!(round_f64(-1.5), -2);
+        assert_eq!(round_f64(0.49999999999999994), 0);
+        assert_eq!(round_f64(-2.5), -3);
+        assert_eq!(round_f64(0.0), 0);
+        assert_eq!(round_f64(-0.0), 0);
+        assert_eq!(round_f64(1.8e9), 1_800_000_000);
+        assert_eq!(round_f64(-1_799_999_999.5), -1_800_000_000);
+        assert_eq!(round_f64(f64::MIN_POSITIVE), 0);
+    }
+
+    /// The reference's `decodeTimeStamp` division, for every raw value.
+    #[test]
+    fn tenths_are_the_division_for_every_u16() {
+        for raw in 0..=u16::MAX {
+            assert_eq!(tenths_to_seconds(raw).to_bits(), (raw as f32 / 10.0).to_bits(), "raw {raw}");
+        }
+    }
+
+    /// The reference's `(s − 63.75f) / 0.75f + 0.5f` truncated, for every
+    /// binary32 speed the multiplier-1 branch takes: (63.75, 254.25].
+    #[test]
+    fn speed_multiply_is_the_division_for_every_f32() {
+        let (first, last) = (63.75f32.to_bits() + 1, 254.25f32.to_bits());
+        for bits in first..=last {
+            let speed = f32::from_bits(bits);
+            let reference = ((speed - 63.75) / 0.75 + 0.5) as i32;
+            let ours = HorizontalSpeed::from_metres_per_second(speed).unwrap();
+            assert!(ours.multiplier());
+            assert_eq!(i32::from(ours.raw()), reference.clamp(0, 255), "speed {speed}");
+        }
+    }
+
+    #[test]
+    fn widen_is_as_f64() {
+        for x in [0.0f32, -0.0, 1.0, -254.5, f32::MIN_POSITIVE, -1e-45, 1.1754942e-38, f32::MAX, f32::INFINITY] {
+            assert_eq!(widen(x).to_bits(), (x as f64).to_bits(), "{x:e}");
+        }
+        assert!(widen(f32::NAN).is_nan());
+        for bits in 1..0x80_0000u32 {
+            let x = f32::from_bits(bits); // every positive subnormal
+            assert_eq!(widen(x).to_bits(), (x as f64).to_bits(), "{x:e}");
+        }
     }
 
     #[test]
@@ -467,13 +635,97 @@ mod tests {
 
     proptest! {
         #[test]
-        fn round_f32_matches_std(x in -1.0e7f32..1.0e7) {
-            prop_assert_eq!(round_f32(x), x.round());
+        fn round_f32_matches_std(x in -4.0e6f32..4.0e6) {
+            prop_assert_eq!(round_f32(x) as f32, x.round());
+            if x >= 0.0 {
+                prop_assert_eq!(round_nonnegative_f32(x) as f32, x.round());
+            }
         }
 
         #[test]
-        fn round_f64_matches_std(x in -1.0e12f64..1.0e12) {
-            prop_assert_eq!(round_f64(x), x.round());
+        fn round_f32_matches_std_near_halves(n in -100_000i32..100_000, ulps in -3i32..=3) {
+            let half = n as f32 + 0.5;
+            let x = f32::from_bits((half.to_bits() as i32 + ulps) as u32);
+            prop_assert_eq!(round_f32(x) as f32, x.round());
+            if x >= 0.0 {
+                prop_assert_eq!(round_nonnegative_f32(x) as f32, x.round());
+            }
+        }
+
+        #[test]
+        fn round_f64_matches_std(x in -2.1e9f64..2.1e9) {
+            prop_assert_eq!(round_f64(x) as f64, x.round());
+        }
+
+        #[test]
+        fn round_f64_matches_std_near_halves(n in -2_000_000_000i64..2_000_000_000, ulps in -3i64..=3) {
+            let half = n as f64 + 0.5;
+            let x = f64::from_bits((half.to_bits() as i64 + ulps) as u64);
+            prop_assert_eq!(round_f64(x) as f64, x.round());
+        }
+
+        #[test]
+        fn widen_matches_as_f64(bits: u32) {
+            let x = f32::from_bits(bits);
+            prop_assume!(!x.is_nan());
+            prop_assert_eq!(widen(x).to_bits(), (x as f64).to_bits());
+        }
+
+        /// Each constructor's raw value is the reference encoder's, written
+        /// out as its C does it (binary32 `roundf`, binary64 `round`).
+        #[test]
+        fn constructors_are_the_reference_formulas(any: f32, near in -1100.0f32..3700.0, wide in -180.0f64..=180.0) {
+            for x in [any, near] {
+            if (-1000.0..=31767.5).contains(&x) {
+                let reference = ((x + 1000.0) / 0.5).round().clamp(0.0, 65535.0) as u16;
+                prop_assert_eq!(Altitude::from_metres("height", x).unwrap().raw(), reference);
+            }
+            if (0.0..=360.0).contains(&x) {
+                let rounded = match x.round() as u16 { 360 => 0, r => r };
+                let reference = if rounded < 180 { (rounded as u8, false) } else { ((rounded - 180) as u8, true) };
+                let ours = Direction::from_degrees(x).unwrap();
+                prop_assert_eq!((ours.raw(), ours.west()), reference);
+            }
+            if (0.0..=63.75).contains(&x) {
+                let ours = HorizontalSpeed::from_metres_per_second(x).unwrap();
+                prop_assert_eq!((ours.raw(), ours.multiplier()), ((x / 0.25 + 0.5) as u8, false));
+            }
+            if (-62.0..=62.0).contains(&x) {
+                let reference = (x / 0.5).round().clamp(-128.0, 127.0) as i8;
+                prop_assert_eq!(VerticalSpeed::from_metres_per_second(x).unwrap().raw(), reference);
+            }
+            if (0.0..=3600.0).contains(&x) {
+                let reference = (x * 10.0).round().clamp(0.0, 36000.0) as u16;
+                prop_assert_eq!(TenthsAfterHour::from_seconds(x).unwrap().raw(), reference);
+            }
+            }
+            let reference = (wide * 1e7).round() as i64 as i32;
+            prop_assert_eq!(Angle::longitude("longitude", wide).unwrap().raw(), reference);
+            if (-90.0..=90.0).contains(&wide) {
+                prop_assert_eq!(Angle::latitude("latitude", wide).unwrap().raw(), reference);
+            }
+        }
+
+        /// Every constructor refuses exactly what the reference's checks
+        /// refuse, naming NaN and infinities as such.
+        #[test]
+        fn refusals_match_the_checks(x: f32) {
+            let direction = Direction::from_degrees(x);
+            prop_assert_eq!(direction.is_ok(), (0.0..=360.0).contains(&x) || x == 361.0);
+            if !x.is_finite() {
+                prop_assert!(matches!(direction, Err(EncodeError::NotFinite { field: "direction" })), "NaN or infinity");
+            } else if let Err(EncodeError::OutOfRange { value, .. }) = direction {
+                prop_assert_eq!(value, x as f64);
+            }
+            prop_assert_eq!(Altitude::from_metres("height", x).is_ok(), (-1000.0..=31767.5).contains(&x));
+            prop_assert_eq!(HorizontalSpeed::from_metres_per_second(x).is_ok(), (0.0..=254.25).contains(&x) || x == 255.0);
+            prop_assert_eq!(VerticalSpeed::from_metres_per_second(x).is_ok(), (-62.0..=62.0).contains(&x) || x == 63.0);
+            prop_assert_eq!(TenthsAfterHour::from_seconds(x).is_ok(), (0.0..=3600.0).contains(&x) || x == 65535.0);
+            let latitude = Angle::latitude("latitude", x as f64);
+            prop_assert_eq!(latitude.is_ok(), (-90.0..=90.0).contains(&x));
+            if !x.is_finite() {
+                prop_assert!(matches!(latitude, Err(EncodeError::NotFinite { field: "latitude" })), "NaN or infinity");
+            }
         }
 
         #[test]

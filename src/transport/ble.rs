@@ -153,8 +153,9 @@ const UUID_HIGH: u8 = REMOTE_ID_UUID.to_le_bytes()[1];
 pub fn crc24(init: u32, pdu: &[u8]) -> [u8; 3] {
     // The LFSR above, several bits at a time: keep the register bit-reversed
     // (position 0 in bit 23), so each input bit meets the feedback in bit 0
-    // and the register shifts right with the reversed polynomial; the
-    // slicing-by-16 tables take sixteen bytes per round. The reversed register
+    // and the register shifts right with the reversed polynomial
+    // (`super::crc_tables`: sixteen bytes per round with `fast-crc`, four
+    // bits per step on firmware). The reversed register
     // is then already in transmission order. Tests check it against the
     // bit-serial LFSR and a second reflected implementation.
     let register = super::reflected_crc(&CRC24_TABLES, reverse24(init), pdu);
@@ -167,8 +168,8 @@ const fn reverse24(value: u32) -> u32 {
     (value & 0x00FF_FFFF).reverse_bits() >> 8
 }
 
-/// Slicing-by-16 tables of the reversed CRC-24 register.
-static CRC24_TABLES: super::SlicingTables = super::slicing_tables(reverse24(CRC_POLYNOMIAL));
+/// Tables of the reversed CRC-24 register.
+static CRC24_TABLES: super::CrcTables = super::crc_tables(reverse24(CRC_POLYNOMIAL));
 
 /// A BLE link-layer packet split into its parts (no meaning given to the payload yet).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -259,10 +259,83 @@ pub(crate) fn check_pack_for_build(pack: &[u8]) -> Result<(), TransportError> {
     Ok(())
 }
 
+// The reflected CRCs (BLE CRC-24, 802.11 FCS) in two forms. With the
+// `fast-crc` feature (which `std` turns on): slicing-by-16, sixteen bytes per
+// round from 16 KiB of tables per polynomial, for receivers that check every
+// frame. Without it (firmware): four bits per step from a 16-entry table
+// (64 bytes), so a microcontroller image does not carry 16 KiB of constants
+// for frames under 255 bytes. Both are the same linear map; tests hold them
+// equal to each other and to the bit-serial definitions.
+
+/// The table set [`reflected_crc`] uses.
+#[cfg(feature = "fast-crc")]
+pub(crate) type CrcTables = SlicingTables;
+/// The table set [`reflected_crc`] uses.
+#[cfg(not(feature = "fast-crc"))]
+pub(crate) type CrcTables = NibbleTable;
+
+/// The tables of a reflected CRC with `reversed_polynomial`, for [`reflected_crc`].
+pub(crate) const fn crc_tables(reversed_polynomial: u32) -> CrcTables {
+    #[cfg(feature = "fast-crc")]
+    let tables = slicing_tables(reversed_polynomial);
+    #[cfg(not(feature = "fast-crc"))]
+    let tables = nibble_table(reversed_polynomial);
+    tables
+}
+
+/// Runs a reflected CRC register (shifting right, bit-reversed polynomial)
+/// over `bytes` with the tables of [`crc_tables`].
+#[inline]
+pub(crate) fn reflected_crc(tables: &CrcTables, register: u32, bytes: &[u8]) -> u32 {
+    #[cfg(feature = "fast-crc")]
+    let register = reflected_crc_sliced(tables, register, bytes);
+    #[cfg(not(feature = "fast-crc"))]
+    let register = reflected_crc_nibbles(tables, register, bytes);
+    register
+}
+
+/// The register after four zero bits, for each value of its low four bits.
+pub(crate) type NibbleTable = [u32; 16];
+
+/// `table[i]`: the register `i` shifted right four times through the
+/// feedback (`reversed_polynomial` XORed in when the bit shifted out is 1).
+// Indexing in a const fn: an index out of bounds stops the build, it cannot panic at run time.
+#[allow(clippy::indexing_slicing)]
+#[cfg_attr(feature = "fast-crc", allow(dead_code))]
+pub(crate) const fn nibble_table(reversed_polynomial: u32) -> NibbleTable {
+    let mut table = [0u32; 16];
+    let mut i = 0;
+    while i < 16 {
+        let mut register = i as u32;
+        let mut bit = 0;
+        while bit < 4 {
+            register = if register & 1 != 0 { (register >> 1) ^ reversed_polynomial } else { register >> 1 };
+            bit += 1;
+        }
+        table[i] = register;
+        i += 1;
+    }
+    table
+}
+
+/// A reflected CRC four bits at a time: each byte enters the low bits of
+/// the register, then two table steps shift it out. The index is masked to
+/// four bits, so the lookup cannot fail.
+#[cfg_attr(feature = "fast-crc", allow(dead_code))]
+pub(crate) fn reflected_crc_nibbles(table: &NibbleTable, mut register: u32, bytes: &[u8]) -> u32 {
+    let step = |register: u32| (register >> 4) ^ table.get((register & 0xF) as usize).copied().unwrap_or(0);
+    for &byte in bytes {
+        register = step(step(register ^ u32::from(byte)));
+    }
+    register
+}
+
 /// Bytes a reflected CRC takes per round with [`slicing_tables`].
+#[cfg(any(feature = "fast-crc", test))]
 pub(crate) const SLICES: usize = 16;
 
 /// The tables of [`slicing_tables`]: one per byte position of a round.
+#[cfg(any(feature = "fast-crc", test))]
 pub(crate) type SlicingTables = [[u32; 256]; SLICES];
 
 /// Tables for a reflected CRC of width ≤ 32 computed sixteen bytes at a time
@@ -272,6 +345,7 @@ pub(crate) type SlicingTables = [[u32; 256]; SLICES];
 /// update is linear, so sixteen bytes are sixteen lookups XORed together. The
 /// BLE CRC-24 and the 802.11 FCS use it; each table set is 16 KiB of constants.
 // Indexing in a const fn: an index out of bounds stops the build, it cannot panic at run time.
+#[cfg(any(feature = "fast-crc", test))]
 #[allow(clippy::indexing_slicing)]
 pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> SlicingTables {
     let mut tables = [[0u32; 256]; SLICES];
@@ -302,8 +376,9 @@ pub(crate) const fn slicing_tables(reversed_polynomial: u32) -> SlicingTables {
 /// Runs a reflected CRC register over `bytes` with [`slicing_tables`]:
 /// sixteen bytes per round, then one round of eight and one of four for
 /// what is left, then byte by byte (at most three).
+#[cfg(any(feature = "fast-crc", test))]
 #[inline]
-pub(crate) fn reflected_crc(tables: &SlicingTables, mut register: u32, bytes: &[u8]) -> u32 {
+pub(crate) fn reflected_crc_sliced(tables: &SlicingTables, mut register: u32, bytes: &[u8]) -> u32 {
     let look =
         |table: usize, index: u32| tables.get(table).and_then(|t| t.get((index & 0xFF) as usize)).copied().unwrap_or(0);
     // The register XORed into the first four bytes of a round; after it,
@@ -469,6 +544,36 @@ mod tests {
     use std::collections::BTreeSet;
     use std::string::{String, ToString};
     use std::vec::Vec;
+
+    /// A reflected CRC one bit at a time, the definition both table forms compute.
+    fn reflected_bit_serial(reversed_polynomial: u32, mut register: u32, bytes: &[u8]) -> u32 {
+        for &byte in bytes {
+            register ^= u32::from(byte);
+            for _ in 0..8 {
+                register = if register & 1 != 0 { (register >> 1) ^ reversed_polynomial } else { register >> 1 };
+            }
+        }
+        register
+    }
+
+    proptest::proptest! {
+        /// The firmware form (16-entry table) and the `fast-crc` form
+        /// (slicing-by-16) are the bit-serial CRC, for the CRC-24 and the FCS.
+        #[test]
+        fn crc_table_forms_agree(
+            register: u32,
+            bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..300),
+        ) {
+            for polynomial in [0x00DA_6000u32, 0xEDB8_8320] {
+                let register = if polynomial == 0x00DA_6000 { register & 0x00FF_FFFF } else { register };
+                let serial = reflected_bit_serial(polynomial, register, &bytes);
+                let nibbles = reflected_crc_nibbles(&nibble_table(polynomial), register, &bytes);
+                let sliced = reflected_crc_sliced(&slicing_tables(polynomial), register, &bytes);
+                proptest::prop_assert_eq!(nibbles, serial);
+                proptest::prop_assert_eq!(sliced, serial);
+            }
+        }
+    }
 
     const CAPTURE: &str = "/work/shared/captures/odid_wifi_sample.pcap";
     const TRUTH: &str = "/work/shared/captures/odid_wifi_sample.truth.jsonl";

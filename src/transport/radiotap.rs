@@ -170,16 +170,16 @@ pub fn parse(frame: &[u8]) -> Result<(RadiotapInfo, &[u8]), TransportError> {
 /// The 802.11 FCS: CRC-32 (IEEE 802.3 polynomial, reflected 0xEDB88320,
 /// preset and final XOR 0xFFFFFFFF), sent least significant byte first.
 pub fn fcs32(bytes: &[u8]) -> u32 {
-    // Sixteen bytes per round with slicing-by-16 tables (tests check it against
-    // the bit-serial form).
+    // Sixteen bytes per round with `fast-crc`, four bits per step without
+    // (tests check both against the bit-serial form).
     !super::reflected_crc(&FCS32_TABLES, u32::MAX, bytes)
 }
 
 /// The reflected CRC-32 polynomial of IEEE 802.3 / 802.11.
 const FCS32_POLYNOMIAL: u32 = 0xEDB8_8320;
 
-/// Slicing-by-16 tables of the CRC-32.
-static FCS32_TABLES: super::SlicingTables = super::slicing_tables(FCS32_POLYNOMIAL);
+/// Tables of the CRC-32.
+static FCS32_TABLES: super::CrcTables = super::crc_tables(FCS32_POLYNOMIAL);
 
 /// Writes a minimal radiotap header (present = Flags only) in front of an
 /// 802.11 frame, appending the FCS when `with_fcs`. Test and simulation aid.
