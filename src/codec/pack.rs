@@ -334,12 +334,17 @@ fn decode_slots(
     let (whole, rest) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
     let whole = &whole[..whole.len().min(header.count)];
     classify(whole, mode, kinds)?;
-    // Slot by slot, each a fixed-size copy, rather than `copy_from_slice` of
-    // the used ones: the firmware image (opt-level s) keeps that function's
-    // length-mismatch panic out of line, and this links no panic at all.
-    for (i, slot) in slots.iter_mut().enumerate() {
-        if let Some(message) = whole.get(i) {
-            *slot = *message;
+    // Fixed-size copies rather than `copy_from_slice` of the used slots: the
+    // firmware image (opt-level s) keeps that function's length-mismatch
+    // panic out of line, and this links no panic at all. A full pack is one
+    // 225-byte copy; a shorter one, slot by slot.
+    if let Ok(all) = <&[Bytes; MAX_MESSAGES]>::try_from(whole) {
+        *slots = *all;
+    } else {
+        for (i, slot) in slots.iter_mut().enumerate() {
+            if let Some(message) = whole.get(i) {
+                *slot = *message;
+            }
         }
     }
     if whole.len() < header.count {

@@ -8,22 +8,37 @@
 
 use crate::error::EncodeError;
 
+// `roundf` in two forms, the same function (tests hold both equal to
+// `f32::round`): where a float-to-integer conversion saturates in hardware
+// (Arm: one `vcvt`), truncate and look at the fraction; elsewhere (x86, where
+// Rust's saturating `as` costs a compare and two selects) add a magic number.
+
+/// `roundf` of `x` as an integer: to nearest, half away from zero, for
+/// |x| < 2^22 (every caller's range check bounds it far below). Single
+/// precision only, so a Cortex-M4F does it in its FPU.
+#[inline(always)]
+pub(crate) fn round_f32(x: f32) -> i32 {
+    if cfg!(target_arch = "arm") { round_f32_truncating(x) } else { round_f32_magic(x) }
+}
+
+/// [`round_f32`] of an `x` the caller has checked is in [0, 2^23) (one
+/// comparison fewer).
+#[inline(always)]
+pub(crate) fn round_nonnegative_f32(x: f32) -> i32 {
+    if cfg!(target_arch = "arm") { round_nonnegative_f32_truncating(x) } else { round_nonnegative_f32_magic(x) }
+}
+
 /// 2^23: added to a binary32 in [0, 2^23), it leaves the value rounded to an
 /// integer (ties to even, the FPU's default mode) in the low significand bits.
 const ROUNDING_F32: f32 = 8_388_608.0;
 
-/// `roundf` of `x` as an integer: to nearest, half away from zero, for
-/// |x| < 2^22 (every caller's range check bounds it far below).
-///
 /// `x + 1.5·2^23` lies in [2^23, 2^24), where the spacing is 1: the sum is
 /// `x` rounded to an integer (ties to even) and its bits minus the bits of
 /// 1.5·2^23 are that integer. `x − that integer` is exact, and is ±½ only at
 /// a tie; a tie rounded toward zero is moved one away from it. No
-/// float-to-integer conversion (and so none of Rust's saturation code);
-/// single precision only, so a Cortex-M4F does it in its FPU. Tests hold it
-/// equal to `f32::round`.
+/// float-to-integer conversion.
 #[inline(always)]
-pub(crate) fn round_f32(x: f32) -> i32 {
+fn round_f32_magic(x: f32) -> i32 {
     const MAGIC: f32 = 1.5 * ROUNDING_F32;
     let shifted = x + MAGIC;
     let nearest_even = shifted.to_bits() as i32 - MAGIC.to_bits() as i32;
@@ -31,13 +46,28 @@ pub(crate) fn round_f32(x: f32) -> i32 {
     nearest_even + (remainder == 0.5 && x > 0.0) as i32 - (remainder == -0.5 && x < 0.0) as i32
 }
 
-/// [`round_f32`] of an `x` the caller has checked is in [0, 2^23) (one
-/// comparison fewer: a tie is always rounded down to even or already up).
+/// [`round_f32_magic`] for x in [0, 2^23): a tie is rounded down to even or already up.
 #[inline(always)]
-pub(crate) fn round_nonnegative_f32(x: f32) -> i32 {
+fn round_nonnegative_f32_magic(x: f32) -> i32 {
     let shifted = x + ROUNDING_F32;
     let nearest_even = shifted.to_bits() as i32 - ROUNDING_F32.to_bits() as i32;
     nearest_even + (x - (shifted - ROUNDING_F32) == 0.5) as i32
+}
+
+/// The integer part is exact, and so is the fraction `x − trunc(x)`; a
+/// fraction of ½ or more moves one away from zero.
+#[inline(always)]
+fn round_f32_truncating(x: f32) -> i32 {
+    let truncated = x as i32;
+    let fraction = x - truncated as f32;
+    truncated + (fraction >= 0.5) as i32 - (fraction <= -0.5) as i32
+}
+
+/// [`round_f32_truncating`] for x ≥ 0.
+#[inline(always)]
+fn round_nonnegative_f32_truncating(x: f32) -> i32 {
+    let truncated = x as i32;
+    truncated + (x - truncated as f32 >= 0.5) as i32
 }
 
 /// `round` (binary64, half away from zero) of `x` as an integer, for
@@ -424,7 +454,9 @@ impl Direction {
     /// Degrees including the sentinel.
     #[inline]
     pub fn wire_degrees(self) -> f32 {
-        self.raw as f32 + if self.west { 180.0 } else { 0.0 }
+        // raw + 180·W in integers, then one conversion: the same binary32 as
+        // the reference's float addition (both are exact below 2^24).
+        (u16::from(self.raw) + 180 * u16::from(self.west)) as f32
     }
 }
 
@@ -543,8 +575,15 @@ mod tests {
         assert_eq!(round_f32(2.5), 3);
         assert_eq!(round_f32(0.49999997), 0);
         assert_eq!(round_nonnegative_f32(0.49999997), 0);
-        assert_eq!(round_nonnegative_f32(8_388_607.5), 8_388_608);
-        assert_eq!(round_f32(-4_194_303.5), -4_194_304);
+        for round in [round_nonnegative_f32_magic, round_nonnegative_f32_truncating] {
+            assert_eq!(round(0.49999997), 0);
+            assert_eq!(round(8_388_607.5), 8_388_608);
+        }
+        for round in [round_f32_magic, round_f32_truncating] {
+            assert_eq!(round(-4_194_303.5), -4_194_304);
+            assert_eq!(round(-2.5), -3);
+            assert_eq!(round(3.5), 4);
+        }
         assert_eq!(round_f64(0.5), 1);
         assert_eq!(round_f64(-1.5), -2);
         assert_eq!(round_f64(0.49999999999999994), 0);
@@ -636,9 +675,11 @@ mod tests {
     proptest! {
         #[test]
         fn round_f32_matches_std(x in -4.0e6f32..4.0e6) {
-            prop_assert_eq!(round_f32(x) as f32, x.round());
+            prop_assert_eq!(round_f32_magic(x) as f32, x.round());
+            prop_assert_eq!(round_f32_truncating(x) as f32, x.round());
             if x >= 0.0 {
-                prop_assert_eq!(round_nonnegative_f32(x) as f32, x.round());
+                prop_assert_eq!(round_nonnegative_f32_magic(x) as f32, x.round());
+                prop_assert_eq!(round_nonnegative_f32_truncating(x) as f32, x.round());
             }
         }
 
@@ -646,9 +687,11 @@ mod tests {
         fn round_f32_matches_std_near_halves(n in -100_000i32..100_000, ulps in -3i32..=3) {
             let half = n as f32 + 0.5;
             let x = f32::from_bits((half.to_bits() as i32 + ulps) as u32);
-            prop_assert_eq!(round_f32(x) as f32, x.round());
+            prop_assert_eq!(round_f32_magic(x) as f32, x.round());
+            prop_assert_eq!(round_f32_truncating(x) as f32, x.round());
             if x >= 0.0 {
-                prop_assert_eq!(round_nonnegative_f32(x) as f32, x.round());
+                prop_assert_eq!(round_nonnegative_f32_magic(x) as f32, x.round());
+                prop_assert_eq!(round_nonnegative_f32_truncating(x) as f32, x.round());
             }
         }
 
