@@ -71,7 +71,28 @@ fn round_nonnegative_f32_truncating(x: f32) -> i32 {
 }
 
 /// `round` (binary64, half away from zero) of `x` as an integer, for
-/// |x| < 2^31, from the bits alone: integer shifts and one add, no floating
+/// |x| < 2^31 (a caller's range check ensures it). On Arm from the bits with
+/// integer operations (a Cortex-M4F has no double-precision unit: no
+/// soft-float add or compare is linked); elsewhere with the magic-number add
+/// of [`round_f32_magic`] in binary64 (fewer instructions there). Tests hold
+/// both equal to `f64::round`.
+#[inline(always)]
+pub(crate) fn round_f64(x: f64) -> i32 {
+    if cfg!(target_arch = "arm") { round_f64_from_bits(x) } else { round_f64_magic(x) }
+}
+
+/// 1.5·2^52: `x + MAGIC` for |x| < 2^51 is `x` rounded to an integer (ties
+/// to even) in the low significand bits; then the tie moved away from zero.
+#[inline(always)]
+fn round_f64_magic(x: f64) -> i32 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let shifted = x + MAGIC;
+    let nearest_even = (shifted.to_bits() as i64 - MAGIC.to_bits() as i64) as i32;
+    let remainder = x - (shifted - MAGIC);
+    nearest_even + (remainder == 0.5 && x > 0.0) as i32 - (remainder == -0.5 && x < 0.0) as i32
+}
+
+/// [`round_f64`] from the bits alone: integer shifts and one add, no floating
 /// point (a Cortex-M4F has no double-precision unit; this spares it the
 /// soft-float conversion and comparison routines).
 ///
@@ -81,7 +102,7 @@ fn round_nonnegative_f32_truncating(x: f32) -> i32 {
 /// range check ensures it); it is capped at 63, where every |x| < ½ (zero
 /// included) gives 0.
 #[inline(always)]
-pub(crate) fn round_f64(x: f64) -> i32 {
+fn round_f64_from_bits(x: f64) -> i32 {
     const SIGNIFICAND: u64 = (1 << 52) - 1;
     let bits = x.to_bits();
     let exponent = ((bits >> 52) & 0x7FF) as i32 - 1023;
@@ -584,15 +605,18 @@ mod tests {
             assert_eq!(round(-2.5), -3);
             assert_eq!(round(3.5), 4);
         }
-        assert_eq!(round_f64(0.5), 1);
-        assert_eq!(round_f64(-1.5), -2);
-        assert_eq!(round_f64(0.49999999999999994), 0);
-        assert_eq!(round_f64(-2.5), -3);
-        assert_eq!(round_f64(0.0), 0);
-        assert_eq!(round_f64(-0.0), 0);
-        assert_eq!(round_f64(1.8e9), 1_800_000_000);
-        assert_eq!(round_f64(-1_799_999_999.5), -1_800_000_000);
-        assert_eq!(round_f64(f64::MIN_POSITIVE), 0);
+        for round in [round_f64_magic, round_f64_from_bits] {
+            assert_eq!(round(0.5), 1);
+            assert_eq!(round(-1.5), -2);
+            assert_eq!(round(0.49999999999999994), 0);
+            assert_eq!(round(-2.5), -3);
+            assert_eq!(round(3.5), 4);
+            assert_eq!(round(0.0), 0);
+            assert_eq!(round(-0.0), 0);
+            assert_eq!(round(1.8e9), 1_800_000_000);
+            assert_eq!(round(-1_799_999_999.5), -1_800_000_000);
+            assert_eq!(round(f64::MIN_POSITIVE), 0);
+        }
     }
 
     /// The reference's `decodeTimeStamp` division, for every raw value.
@@ -697,14 +721,16 @@ mod tests {
 
         #[test]
         fn round_f64_matches_std(x in -2.1e9f64..2.1e9) {
-            prop_assert_eq!(round_f64(x) as f64, x.round());
+            prop_assert_eq!(round_f64_magic(x) as f64, x.round());
+            prop_assert_eq!(round_f64_from_bits(x) as f64, x.round());
         }
 
         #[test]
         fn round_f64_matches_std_near_halves(n in -2_000_000_000i64..2_000_000_000, ulps in -3i64..=3) {
             let half = n as f64 + 0.5;
             let x = f64::from_bits((half.to_bits() as i64 + ulps) as u64);
-            prop_assert_eq!(round_f64(x) as f64, x.round());
+            prop_assert_eq!(round_f64_magic(x) as f64, x.round());
+            prop_assert_eq!(round_f64_from_bits(x) as f64, x.round());
         }
 
         #[test]
