@@ -1,6 +1,10 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod hex;
+pub mod input;
+pub mod json_input;
+
 use serde_json::{Value, json};
 use std::string::{String, ToString};
 use std::vec::Vec;
@@ -71,9 +75,14 @@ pub fn examples() -> Vec<(&'static str, Vec<u8>)> {
     ]
 }
 
-/// `{"error": {...}}`.
+/// `{"error": {...}}`, the error's keys in the documented order.
 pub fn error_line(error: ErrorJson) -> String {
-    json!({ "error": error }).to_string()
+    #[derive(serde::Serialize)]
+    struct ErrorLine {
+        error: ErrorJson,
+    }
+    serde_json::to_string(&ErrorLine { error })
+        .unwrap_or_else(|_| r#"{"error":{"kind":"json","message":"unprintable error"}}"#.into())
 }
 
 /// The JSON of a decoded payload, fields in wire order.
@@ -87,8 +96,9 @@ pub fn payload_json(payload: &Payload) -> String {
 
 /// Decodes one hex input; returns the output line and whether it succeeded.
 pub fn decode_line(line: &str, strict: bool) -> (String, bool) {
-    let Some(bytes) = j::parse_hex(line) else {
-        return (error_line(ErrorJson::other("hex", "input is not an even number of hex digits".into())), false);
+    let bytes = match hex::parse(line) {
+        Ok(bytes) => bytes,
+        Err(e) => return (error_line(ErrorJson::other("hex", e.message)), false),
     };
     let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
     match decode_payload(&bytes, mode) {
@@ -108,6 +118,7 @@ fn decode_payload(bytes: &[u8], mode: PackMode) -> Result<Payload, ridx::DecodeE
 /// Why an encode input failed.
 enum Failure {
     Json(String),
+    View(json_input::ViewError),
     Encode(EncodeError),
     Decode(ridx::DecodeError),
 }
@@ -121,13 +132,18 @@ impl From<EncodeError> for Failure {
 fn failure_json(f: &Failure) -> ErrorJson {
     match f {
         Failure::Json(message) => ErrorJson::other("json", message.clone()),
+        Failure::View(e) => {
+            let mut j = ErrorJson::other("json", e.to_string());
+            j.field = e.field;
+            j
+        }
         Failure::Encode(e) => ErrorJson::from(e),
         Failure::Decode(e) => ErrorJson::from(e),
     }
 }
 
 fn view<T: serde::de::DeserializeOwned>(v: &Value) -> Result<T, Failure> {
-    serde_json::from_value(v.clone()).map_err(|e| Failure::Json(e.to_string()))
+    json_input::view(v).map_err(Failure::View)
 }
 
 /// A single message from its JSON.
@@ -175,13 +191,18 @@ fn encode_value(v: &Value, strict: bool) -> Result<Vec<u8>, Failure> {
         Some(p) => ridx::ProtocolVersion::try_from_i64(p.as_i64().unwrap_or(-1))?,
     };
     let mut bytes = std::vec![0xF0 | version.code(), ridx::MESSAGE_SIZE as u8, entries.len().min(255) as u8];
-    for entry in entries {
+    for (index, entry) in entries.iter().enumerate() {
         // An entry that did not decode is given back by its bytes.
         if let (Some(_), Some(hex)) = (entry.get("error"), entry.get("hex").and_then(Value::as_str)) {
             let raw: [u8; 25] = j::from_hex("hex", hex)?;
             bytes.extend_from_slice(&raw);
         } else {
-            bytes.extend_from_slice(&single(entry)?.encode());
+            let message = single(entry).map_err(|f| match f {
+                Failure::View(e) => Failure::View(e.within(&std::format!("messages[{index}]"))),
+                Failure::Json(e) => Failure::Json(std::format!("messages[{index}]: {e}")),
+                other => other,
+            })?;
+            bytes.extend_from_slice(&message.encode());
         }
     }
     // The same rules a decoder applies: strict ones if asked, else 1–9 messages.
@@ -198,9 +219,8 @@ fn encode_value(v: &Value, strict: bool) -> Result<Vec<u8>, Failure> {
 
 /// Encodes one JSON input; returns the output line and whether it succeeded.
 pub fn encode_line(line: &str, strict: bool) -> (String, bool) {
-    let result = serde_json::from_str::<Value>(line)
-        .map_err(|e| Failure::Json(e.to_string()))
-        .and_then(|v| encode_value(&v, strict));
+    let result =
+        json_input::parse(line).map_err(|e| Failure::Json(e.to_string())).and_then(|v| encode_value(&v, strict));
     match result {
         Ok(bytes) => (j::hex(&bytes), true),
         Err(f) => (error_line(failure_json(&f)), false),
@@ -264,13 +284,13 @@ pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
     let path = std::path::Path::new(argument);
     if path.is_file() {
         let text = std::fs::read_to_string(path).map_err(|e| std::format!("{argument}: {e}"))?;
-        let values: Vec<Value> = match serde_json::from_str::<Value>(&text) {
+        let values: Vec<Value> = match json_input::parse(&text) {
             Ok(Value::Array(items)) => items,
             Ok(v) => std::vec![v],
             Err(_) => text
                 .lines()
                 .filter(|l| !l.trim().is_empty())
-                .map(serde_json::from_str)
+                .map(json_input::parse)
                 .collect::<Result<_, _>>()
                 .map_err(|e| std::format!("{argument}: {e}"))?,
         };
@@ -284,7 +304,7 @@ pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
     }
     let mut messages = Vec::new();
     for part in argument.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let bytes = j::parse_hex(part).ok_or_else(|| std::format!("{part:?} is neither a file nor hex"))?;
+        let bytes = hex::parse(part).map_err(|e| std::format!("{part:?} is neither a file nor hex ({e})"))?;
         messages.extend(messages_of(&bytes).map_err(|e| std::format!("{part}: {e}"))?);
     }
     Ok(messages)

@@ -4,7 +4,7 @@
 //! none, one per line from standard input; it writes exactly one line per
 //! input, in order, and exits with status 1 if any input failed.
 
-use std::io::{BufRead, Write};
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -73,26 +73,26 @@ enum Command {
     Demo,
 }
 
-fn inputs(args: Vec<String>) -> Box<dyn Iterator<Item = String>> {
-    if args.is_empty() {
-        Box::new(std::io::stdin().lock().lines().map_while(Result::ok))
-    } else {
-        Box::new(args.into_iter())
-    }
+/// The arguments, or the lines of standard input (see `ridx_cli::input`).
+fn inputs(args: Vec<String>) -> Box<dyn Iterator<Item = std::io::Result<cli::input::Line>>> {
+    cli::input::inputs(args, || std::io::stdin().lock())
 }
 
-fn run_lines(items: impl Iterator<Item = String>, mut each: impl FnMut(&str) -> (String, bool)) -> ExitCode {
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
-    let mut failed = false;
-    for item in items {
-        let (line, ok) = each(item.trim());
-        failed |= !ok;
-        if writeln!(out, "{line}").is_err() {
-            return ExitCode::FAILURE;
+/// One output line per input; status 1 if any failed or the input could not
+/// be read, 0 when the reader of the output went away.
+fn run_lines(
+    items: impl Iterator<Item = std::io::Result<cli::input::Line>>,
+    each: impl FnMut(&str) -> (String, bool),
+) -> ExitCode {
+    use cli::input::Outcome;
+    match cli::input::run_lines(items, std::io::stdout().lock(), each) {
+        Outcome::AllOk | Outcome::ClosedPipe => ExitCode::SUCCESS,
+        Outcome::SomeFailed => ExitCode::FAILURE,
+        Outcome::IoError(e) => {
+            eprintln!("ridx: {e}");
+            ExitCode::FAILURE
         }
     }
-    if out.flush().is_err() || failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
 
 /// Prints `text`; a closed pipe (`ridx … | head`) ends quietly.
@@ -127,7 +127,7 @@ fn main() -> ExitCode {
         Command::Capture { file, aircraft, json } => capture(&file, aircraft, json),
         Command::Demo => {
             eprintln!("# ridx: built-in example messages, decoded (see README for the other subcommands)");
-            let hex = cli::examples().into_iter().map(|(_, bytes)| ridx::json::hex(&bytes));
+            let hex = cli::examples().into_iter().map(|(_, bytes)| Ok(cli::input::Line::Text(ridx::json::hex(&bytes))));
             run_lines(hex, |line| cli::decode_line(line, false))
         }
     }

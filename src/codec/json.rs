@@ -633,24 +633,38 @@ impl From<&MessagePack> for MessagePackJson {
 }
 
 /// An error in JSON: its kind, the field, the value and the allowed range
-/// where there are ones, and the message.
+/// where there are ones, and the message. Keys are written in the order
+/// declared here, and every number in one form: an integral value as an
+/// integer (`25`, `400`), any other as the shortest decimal that round-trips
+/// (`400.5`) — a length is never `25.0` in one error and `25` in another.
 #[allow(missing_docs)]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ErrorJson {
     pub kind: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub field: Option<&'static str>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "error_number")]
     pub value: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "error_number")]
     pub min: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "error_number")]
     pub max: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "error_number")]
     pub unknown: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub index: Option<u8>,
     pub message: String,
+}
+
+/// A number of an error object: integral values (within ±2⁵³, where every
+/// integer is exact) as integers, others as they are.
+fn error_number<S: serde::Serializer>(value: &Option<f64>, serializer: S) -> Result<S::Ok, S::Error> {
+    const EXACT: f64 = 9_007_199_254_740_992.0; // 2^53
+    match *value {
+        Some(v) if (-EXACT..=EXACT).contains(&v) && v == v as i64 as f64 => serializer.serialize_i64(v as i64),
+        Some(v) => serializer.serialize_f64(v),
+        None => serializer.serialize_none(),
+    }
 }
 
 impl ErrorJson {
