@@ -658,8 +658,18 @@ fn model_reads_known_bytes() {
 fn production_code_does_not_use_deku() {
     let root = env!("CARGO_MANIFEST_DIR");
     let manifest = std::fs::read_to_string(format!("{root}/Cargo.toml")).unwrap();
-    let dependencies = manifest.split("[dependencies]").nth(1).unwrap().split("\n[").next().unwrap();
-    assert!(!dependencies.contains("deku"), "deku is a dev-dependency only");
+    // Every dependency section but the dev ones, in either manifest form:
+    // `[dependencies]` here, `[dependencies.thiserror]` in a published package.
+    let mut production = false;
+    let mut sections = 0;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            production = line.contains("dependencies") && !line.contains("dev-dependencies");
+            sections += usize::from(production);
+        }
+        assert!(!(production && line.contains("deku")), "deku is a dev-dependency only: {line}");
+    }
+    assert!(sections > 0, "the manifest's dependency sections were found");
     let mut dirs = vec![std::path::PathBuf::from(format!("{root}/src"))];
     let mut files = 0;
     while let Some(dir) = dirs.pop() {

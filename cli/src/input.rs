@@ -236,6 +236,18 @@ pub fn inputs<'a, R: BufRead + 'a>(
     }))
 }
 
+/// A capture reader on the file at `path`, or on standard input for `-`.
+pub fn open_capture(
+    path: &std::path::Path,
+) -> Result<ridx::capture::CaptureReader<Box<dyn io::Read>>, ridx::capture::CaptureError> {
+    let source: Box<dyn io::Read> = if path == std::path::Path::new("-") {
+        Box::new(io::stdin().lock())
+    } else {
+        Box::new(std::fs::File::open(path)?)
+    };
+    ridx::capture::CaptureReader::from_reader(source)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

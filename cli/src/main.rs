@@ -60,7 +60,7 @@ enum Command {
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
     Capture {
-        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL).
+        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
         file: std::path::PathBuf,
         /// Print one summary per aircraft (tracker) instead of the frames.
         #[arg(long)]
@@ -71,6 +71,13 @@ enum Command {
     },
     /// Decode the built-in example messages (what `ridx` does with no subcommand).
     Demo,
+    /// Print a shell completion script: `ridx completions bash > ~/.local/share/bash-completion/completions/ridx`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page (roff): `ridx man > ~/.local/share/man/man1/ridx.1`.
+    Man,
 }
 
 /// The arguments, or the lines of standard input (see `ridx_cli::input`).
@@ -125,6 +132,21 @@ fn main() -> ExitCode {
             }
         },
         Command::Capture { file, aircraft, json } => capture(&file, aircraft, json),
+        Command::Completions { shell } => {
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut <Args as clap::CommandFactory>::command(), "ridx", &mut script);
+            print_text(&String::from_utf8_lossy(&script))
+        }
+        Command::Man => {
+            let mut page = Vec::new();
+            match clap_mangen::Man::new(<Args as clap::CommandFactory>::command()).render(&mut page) {
+                Ok(()) => print_text(&String::from_utf8_lossy(&page)),
+                Err(e) => {
+                    eprintln!("ridx man: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Command::Demo => {
             eprintln!("# ridx: built-in example messages, decoded (see README for the other subcommands)");
             let hex = cli::examples().into_iter().map(|(_, bytes)| Ok(cli::input::Line::Text(ridx::json::hex(&bytes))));
@@ -140,10 +162,9 @@ const PROGRESS_BAR_BYTES: u64 = 4 << 20;
 const ERRORS_SHOWN: u64 = 10;
 
 fn capture(path: &std::path::Path, by_aircraft: bool, json: bool) -> ExitCode {
-    use ridx::capture::CaptureReader;
     use std::io::IsTerminal;
 
-    let mut reader = match CaptureReader::open(path) {
+    let mut reader = match cli::input::open_capture(path) {
         Ok(reader) => reader,
         Err(e) => {
             eprintln!("ridx capture: {}: {e}", path.display());

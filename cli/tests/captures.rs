@@ -5,9 +5,13 @@
 //!     pcapng by `pcap-file`: every message comes back with its frame
 //!     number, transport, address, counter, CRC verdict and bytes.
 //! (b) Real captures against their truth files: the shared sample
-//!     (`$RIDX_SHARED/captures`, else `../shared/captures` beside the crate;
-//!     skipped when absent) and every `*.pcap` / `*.pcapng` with a
-//!     `*.truth.jsonl` in `$RIDX_CAPTURES`.
+//!     (`$RIDX_SHARED/captures`, else `../shared/captures` beside the
+//!     repository) and every `*.pcap` / `*.pcapng` with a `*.truth.jsonl` in
+//!     `$RIDX_CAPTURES`. They are not part of a clone, so these two tests are
+//!     `#[ignore]`d with the reason (never a silent pass): run them with
+//!     `cargo test -p ridx-cli --test captures -- --ignored`, which fails
+//!     loudly when the files are absent. `.ci/run` runs them when
+//!     `../shared` is there.
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
@@ -375,6 +379,16 @@ fn synthetic_frames_through_pcap_files() {
         assert!(ok, "{stderr}");
         check_output(&lines, &ours, &times, &format!("link type {link_type} pcap"));
         assert!(stderr.contains(&format!("{} packets", ours.len())), "{stderr}");
+        // `-` reads the same capture from standard input.
+        let piped = Command::new(env!("CARGO_BIN_EXE_ridx"))
+            .args(["capture", "-"])
+            .stdin(std::fs::File::open(&path).unwrap())
+            .output()
+            .unwrap();
+        assert!(piped.status.success(), "{}", String::from_utf8_lossy(&piped.stderr));
+        let piped: Vec<Value> =
+            String::from_utf8(piped.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+        assert_eq!(piped, lines, "link type {link_type}: `ridx capture -` < file");
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -584,12 +598,12 @@ fn check_truth(capture: &Path, truth: &Path) -> usize {
 }
 
 #[test]
+#[ignore = "needs ../shared/captures beside the repository (or RIDX_SHARED); run with --ignored"]
 fn shared_sample_capture_matches_its_truth_file() {
     let captures = shared_dir().join("captures");
     let (capture, truth) = (captures.join("odid_wifi_sample.pcap"), captures.join("odid_wifi_sample.truth.jsonl"));
-    if !capture.exists() || !truth.exists() {
-        println!("note: {} is absent (set RIDX_SHARED); skipping", capture.display());
-        return;
+    for file in [&capture, &truth] {
+        assert!(file.exists(), "{} is absent (set RIDX_SHARED to the folder holding captures/)", file.display());
     }
     assert_eq!(check_truth(&capture, &truth), 84);
 
@@ -629,11 +643,9 @@ fn check_captures_dir(dir: &Path) -> usize {
 }
 
 #[test]
+#[ignore = "checks the captures of $RIDX_CAPTURES (a folder of *.pcap[ng] + *.truth.jsonl); run with --ignored"]
 fn more_captures_from_ridx_captures() {
-    let Some(dir) = std::env::var_os("RIDX_CAPTURES") else {
-        println!("note: RIDX_CAPTURES is not set; no further captures to check");
-        return;
-    };
+    let dir = std::env::var_os("RIDX_CAPTURES").expect("RIDX_CAPTURES names a folder of captures and truth files");
     assert!(check_captures_dir(Path::new(&dir)) > 0, "RIDX_CAPTURES={dir:?} holds no capture with a truth file");
 }
 

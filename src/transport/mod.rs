@@ -470,8 +470,16 @@ mod tests {
     use std::string::{String, ToString};
     use std::vec::Vec;
 
-    const CAPTURE: &str = "/work/shared/captures/odid_wifi_sample.pcap";
-    const TRUTH: &str = "/work/shared/captures/odid_wifi_sample.truth.jsonl";
+    /// The shared sample capture and its truth file: `$RIDX_SHARED/captures`,
+    /// else `../shared/captures` beside the repository. Not part of a clone
+    /// (a capture file is never copied into the repository).
+    fn shared_capture(name: &str) -> std::path::PathBuf {
+        let shared = match std::env::var_os("RIDX_SHARED") {
+            Some(dir) => std::path::PathBuf::from(dir),
+            None => std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"),
+        };
+        shared.join("captures").join(name)
+    }
 
     /// A classic pcap file: link type and records (24-byte global header,
     /// 16-byte record headers, little- or big-endian, µs or ns magic).
@@ -542,11 +550,14 @@ mod tests {
     /// radiotap::parse + wifi::parse_80211 with that transport, counter and
     /// pack; every other frame of the capture yields no Remote ID.
     #[test]
+    #[ignore = "needs the shared sample capture: RIDX_SHARED=<dir holding captures/> cargo test -- --ignored"]
     fn sample_capture_matches_its_truth_file() {
-        let (Ok(capture), Ok(truth)) = (std::fs::read(CAPTURE), std::fs::read_to_string(TRUTH)) else {
-            std::println!("note: {CAPTURE} or its truth file is absent; skipping the capture test");
-            return;
+        let (capture, truth) =
+            (shared_capture("odid_wifi_sample.pcap"), shared_capture("odid_wifi_sample.truth.jsonl"));
+        let read = |path: &std::path::Path| {
+            std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e} (set RIDX_SHARED)", path.display()))
         };
+        let (capture, truth) = (read(&capture), String::from_utf8(read(&truth)).unwrap());
         let (link_type, records) = read_classic_pcap(&capture);
         assert_eq!(link_type, 127, "radiotap + 802.11");
 
