@@ -320,9 +320,8 @@ fn check_output(lines: &[Value], packets: &[&Packet], times: &[Option<f64>], wha
     for (line, (frame, e)) in lines.iter().zip(&expected) {
         let context = format!("{what} frame {frame}");
         let keys: Vec<&str> = line.as_object().unwrap().keys().map(String::as_str).collect();
-        let mut sorted = vec!["address", "counter", "crc_ok", "frame", "hex", "message", "time", "transport"];
-        sorted.sort_unstable();
-        assert_eq!(keys, sorted, "{context}");
+        // The documented order (serde_json's preserve_order keeps it in `Value`).
+        assert_eq!(keys, ["frame", "time", "transport", "address", "counter", "crc_ok", "hex", "message"], "{context}");
         assert_eq!(line["frame"], *frame, "{context}");
         assert_eq!(line["transport"], e.transport, "{context}");
         assert_eq!(line["address"], e.address, "{context}");
@@ -462,6 +461,13 @@ fn synthetic_frames_through_one_pcapng_file() {
     assert!(ok, "{stderr}");
     assert!(!aircraft.is_empty());
     assert!(stderr.contains(&format!("{bad_crc} bad-CRC frames ignored")), "{stderr}");
+    // Keys in the order written, message views as spec/README.md §9 has
+    // them (`message_type` and `protocol_version` first), not sorted.
+    let keys = |v: &Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
+    let summary = keys(&aircraft[0]);
+    assert_eq!(&summary[..3], ["aircraft", "basic_ids", "transmitters"], "{summary:?}");
+    let basic_id = keys(&aircraft[0]["basic_ids"][0]);
+    assert_eq!(basic_id, ["message_type", "protocol_version", "ua_type", "id_type", "uas_id"]);
     let (table, _, ok) = ridx_capture(&["--aircraft"], &path);
     assert!(ok);
     assert!(table[0].as_str().unwrap().contains("ble_extended c1:22:33:44:55:66"), "{}", table[0]);
