@@ -171,7 +171,12 @@ fn single(v: &Value) -> Result<Message, Failure> {
             "self_id" => Message::SelfId((&view::<j::SelfIdJson>(v)?).try_into()?),
             "system" => Message::System((&view::<j::SystemJson>(v)?).try_into()?),
             "operator_id" => Message::OperatorId((&view::<j::OperatorIdJson>(v)?).try_into()?),
-            "unmac_extension" => Message::Extension((&view::<j::ExtensionJson>(v)?).try_into()?),
+            "unmac_extension" => {
+                // The body is flattened into the view, where serde loses the
+                // path: read it on its own first so that its errors name the field.
+                view::<ridx::extension::ExtensionBody>(v)?;
+                Message::Extension((&view::<j::ExtensionJson>(v)?).try_into()?)
+            }
             "message_pack" => return Err(Failure::Json("a message pack cannot be nested".into())),
             other => return Err(Failure::Json(std::format!("unknown message_type {other:?}"))),
         },

@@ -135,6 +135,20 @@ fn json_type_errors_name_the_field() {
     assert_eq!(error["message"], "messages[1].direction: invalid type: sequence, expected f32");
 }
 
+/// The extension's body is flattened into its view, where serde loses the
+/// path; its fields are named all the same.
+#[test]
+fn json_type_errors_name_the_extension_body_field() {
+    let extension = r#"{"message_type":"unmac_extension","carriage":"self_id","version":1,"candidate":2,"airframe_kind":"actual","airframe_size_m":"big","horizontal_error_m":1.9,"vertical_error_m":null,"interval_s":0.1,"location_timestamp":6123,"uas_id_check":4660,"reserved_flag":false,"reserved":[0,0,0,0,0,0,0,0]}"#;
+    let (out, _, code) = ridx(&["encode", extension], b"");
+    let error = &json_lines(&out)[0]["error"];
+    assert_eq!(error["field"], "airframe_size_m", "{error}");
+    assert_eq!(error["message"], "airframe_size_m: invalid type: string \"big\", expected f64");
+    assert_eq!(code, 1);
+    let (_, _, code) = ridx(&["encode", &extension.replace("\"big\"", "0.92")], b"");
+    assert_eq!(code, 0);
+}
+
 #[test]
 fn json_duplicate_keys_are_refused() {
     let doubled = location_json("90").replacen('{', r#"{"direction":400,"#, 1);
