@@ -4,7 +4,7 @@
 //! none, one per line from standard input; it writes exactly one line per
 //! input, in order, and exits with status 1 if any input failed.
 
-use std::io::{BufRead, Write};
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -68,7 +68,7 @@ enum Command {
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
     Capture {
-        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL).
+        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
         file: std::path::PathBuf,
         /// Print one summary per aircraft (tracker) instead of the frames.
         #[arg(long)]
@@ -85,28 +85,35 @@ enum Command {
     },
     /// Decode the built-in example messages (what `ridx` does with no subcommand).
     Demo,
+    /// Print a shell completion script: `ridx completions bash > ~/.local/share/bash-completion/completions/ridx`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page (roff): `ridx man > ~/.local/share/man/man1/ridx.1`.
+    Man,
 }
 
-fn inputs(args: Vec<String>) -> Box<dyn Iterator<Item = String>> {
-    if args.is_empty() {
-        Box::new(std::io::stdin().lock().lines().map_while(Result::ok))
-    } else {
-        Box::new(args.into_iter())
-    }
+/// The arguments, or the lines of standard input (see `ridx_cli::input`).
+fn inputs(args: Vec<String>) -> Box<dyn Iterator<Item = std::io::Result<cli::input::Line>>> {
+    cli::input::inputs(args, || std::io::stdin().lock())
 }
 
-fn run_lines(items: impl Iterator<Item = String>, mut each: impl FnMut(&str) -> (String, bool)) -> ExitCode {
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
-    let mut failed = false;
-    for item in items {
-        let (line, ok) = each(item.trim());
-        failed |= !ok;
-        if writeln!(out, "{line}").is_err() {
-            return ExitCode::FAILURE;
+/// One output line per input; status 1 if any failed or the input could not
+/// be read, 0 when the reader of the output went away.
+fn run_lines(
+    items: impl Iterator<Item = std::io::Result<cli::input::Line>>,
+    each: impl FnMut(&str) -> (String, bool),
+) -> ExitCode {
+    use cli::input::Outcome;
+    match cli::input::run_lines(items, std::io::stdout().lock(), each) {
+        Outcome::AllOk | Outcome::ClosedPipe => ExitCode::SUCCESS,
+        Outcome::SomeFailed => ExitCode::FAILURE,
+        Outcome::IoError(e) => {
+            eprintln!("ridx: {e}");
+            ExitCode::FAILURE
         }
     }
-    if out.flush().is_err() || failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
 
 /// Prints `text`; a closed pipe (`ridx … | head`) ends quietly.
@@ -159,9 +166,24 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Command::Completions { shell } => {
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut <Args as clap::CommandFactory>::command(), "ridx", &mut script);
+            print_text(&String::from_utf8_lossy(&script))
+        }
+        Command::Man => {
+            let mut page = Vec::new();
+            match clap_mangen::Man::new(<Args as clap::CommandFactory>::command()).render(&mut page) {
+                Ok(()) => print_text(&String::from_utf8_lossy(&page)),
+                Err(e) => {
+                    eprintln!("ridx man: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Command::Demo => {
             eprintln!("# ridx: built-in example messages, decoded (see README for the other subcommands)");
-            let hex = cli::examples().into_iter().map(|(_, bytes)| ridx::json::hex(&bytes));
+            let hex = cli::examples().into_iter().map(|(_, bytes)| Ok(cli::input::Line::Text(ridx::json::hex(&bytes))));
             run_lines(hex, |line| cli::decode_line(line, false))
         }
     }
@@ -180,10 +202,9 @@ fn capture(
     trust: &ridx::trust::Trust,
     policy: ridx::evaluation::Policy,
 ) -> ExitCode {
-    use ridx::capture::CaptureReader;
     use std::io::IsTerminal;
 
-    let mut reader = match CaptureReader::open(path) {
+    let mut reader = match cli::input::open_capture(path) {
         Ok(reader) => reader,
         Err(e) => {
             eprintln!("ridx capture: {}: {e}", path.display());
