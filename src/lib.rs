@@ -25,6 +25,8 @@ pub mod codec;
 #[cfg(feature = "unmac")]
 pub mod evaluation;
 pub mod receiving;
+#[cfg(feature = "study")]
+pub mod study;
 pub mod transport;
 
 // The codec's modules at the crate root, where they have always been.

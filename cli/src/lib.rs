@@ -1,6 +1,8 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod study;
+
 use serde_json::{Value, json};
 use std::string::{String, ToString};
 use std::vec::Vec;

@@ -69,8 +69,64 @@ enum Command {
         #[arg(long, requires = "aircraft")]
         json: bool,
     },
+    /// The paper's flight study: conflicts and collisions per flight hour per
+    /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
+    Simulate(Box<SimulateArgs>),
+    /// Combine `simulate --shard` outputs (directories or shard-*.json files)
+    /// into the unsharded result.
+    Merge {
+        /// Directories holding shard-*.json, or the files themselves.
+        #[arg(required = true)]
+        paths: Vec<std::path::PathBuf>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Write results.json and results.csv here.
+        #[arg(long, default_value = "ridx-study")]
+        out: std::path::PathBuf,
+    },
     /// Decode the built-in example messages (what `ridx` does with no subcommand).
     Demo,
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    /// Trajectories per density (default 10^6; 10^7 with --paper).
+    #[arg(long)]
+    trajectories: Option<u64>,
+    /// Densities λ per km², comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [1.0, 5.0, 10.0, 20.0, 50.0, 100.0])]
+    densities: Vec<f64>,
+    /// Broadcast intervals Δt in seconds, comma-separated (at most 10).
+    #[arg(long, value_delimiter = ',', default_values_t = [1.0, 0.1, 0.02])]
+    intervals: Vec<f64>,
+    /// Error reading: realised (ε = |X|, the paper's) or broadcast (k·σ, what a receiver computes).
+    #[arg(long, default_value = "realised", value_parser = cli::study::parse_error)]
+    error: ridx::study::ErrorModel,
+    /// Take-off: sync (all at t = 0) or window:SECONDS (uniform in the window).
+    #[arg(long, default_value = "sync", value_parser = cli::study::parse_takeoff)]
+    takeoff: ridx::study::Takeoff,
+    /// Seed: the same seed gives the same result bit for bit, whatever the thread count.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// The paper's scale: 10^7 trajectories at each density.
+    #[arg(long)]
+    paper: bool,
+    /// Use the exact values instead of sending them over the wire.
+    #[arg(long)]
+    no_quantise: bool,
+    /// Run slice I of N and write its partial counts (combine with `ridx merge`).
+    #[arg(long, value_parser = cli::study::parse_shard)]
+    shard: Option<ridx::study::Shard>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Output directory for results.json, results.csv, the figures and shard files.
+    #[arg(long, default_value = "ridx-study")]
+    out: std::path::PathBuf,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    threads: Option<usize>,
 }
 
 fn inputs(args: Vec<String>) -> Box<dyn Iterator<Item = String>> {
@@ -125,6 +181,14 @@ fn main() -> ExitCode {
             }
         },
         Command::Capture { file, aircraft, json } => capture(&file, aircraft, json),
+        Command::Simulate(args) => simulate(&args),
+        Command::Merge { paths, json, out } => match cli::study::merge_files(&paths) {
+            Ok((config, counts)) => finish_study(&config, &counts, json, &out, None),
+            Err(e) => {
+                eprintln!("ridx merge: {e}");
+                ExitCode::from(2)
+            }
+        },
         Command::Demo => {
             eprintln!("# ridx: built-in example messages, decoded (see README for the other subcommands)");
             let hex = cli::examples().into_iter().map(|(_, bytes)| ridx::json::hex(&bytes));
@@ -225,4 +289,110 @@ fn capture(path: &std::path::Path, by_aircraft: bool, json: bool) -> ExitCode {
         );
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+fn simulate(args: &SimulateArgs) -> ExitCode {
+    use ridx::study::{Shard, StudyConfig};
+    use std::io::IsTerminal;
+    let config = StudyConfig {
+        densities_per_km2: args.densities.clone(),
+        trajectories: args.trajectories.unwrap_or(if args.paper { 10_000_000 } else { 1_000_000 }),
+        intervals_s: args.intervals.clone(),
+        error: args.error,
+        takeoff: args.takeoff,
+        seed: args.seed,
+        quantise: !args.no_quantise,
+        ..StudyConfig::default()
+    };
+    let plan = match config.plan() {
+        Ok(plan) => plan,
+        Err(e) => {
+            eprintln!("ridx simulate: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(threads) = args.threads
+        && let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(threads).build_global()
+    {
+        eprintln!("ridx simulate: --threads {threads}: {e}");
+        return ExitCode::from(2);
+    }
+    let shard = args.shard.unwrap_or(Shard::WHOLE);
+    let total: u64 = plan
+        .iter()
+        .map(|p| {
+            let (a, b) = shard.range(p.batches);
+            (b - a) * p.aircraft_per_batch as u64
+        })
+        .sum();
+    let bar = indicatif::ProgressBar::hidden();
+    if std::io::stderr().is_terminal() {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        bar.set_length(total);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {human_pos}/{human_len} trajectories, ETA {eta}",
+        ) {
+            bar.set_style(style);
+        }
+    }
+    let started = std::time::Instant::now();
+    let counts = match ridx::study::run(&config, shard, &|n| bar.inc(n)) {
+        Ok(counts) => counts,
+        Err(e) => {
+            bar.finish_and_clear();
+            eprintln!("ridx simulate: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
+    eprintln!("ridx simulate: {total} trajectories in {elapsed:.2} s ({:.3e} per second)", total as f64 / elapsed);
+    if args.shard.is_some() {
+        let path = args.out.join(format!("shard-{}-of-{}.json", shard.index, shard.count));
+        let text = cli::study::shard_json(&config, shard, &counts).to_string();
+        if let Err(e) = std::fs::create_dir_all(&args.out).and_then(|()| std::fs::write(&path, text + "\n")) {
+            eprintln!("ridx simulate: {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+        eprintln!(
+            "ridx simulate: partial counts in {} (combine with `ridx merge {}`)",
+            path.display(),
+            args.out.display()
+        );
+        return ExitCode::SUCCESS;
+    }
+    finish_study(&config, &counts, args.json, &args.out, Some(&config))
+}
+
+/// Prints the results and writes them (and, for a run, the figures) into `out`.
+fn finish_study(
+    config: &ridx::study::StudyConfig,
+    counts: &ridx::study::Counts,
+    json: bool,
+    out: &std::path::Path,
+    figures_from: Option<&ridx::study::StudyConfig>,
+) -> ExitCode {
+    let rows = ridx::study::results(config, counts);
+    let text = if json {
+        cli::study::results_json(config, &rows).to_string()
+    } else {
+        cli::study::results_table(config, &rows)
+    };
+    let mut written = match cli::study::write_results(out, config, counts) {
+        Ok(files) => files,
+        Err(e) => {
+            eprintln!("ridx: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match cli::study::write_figures(out, config, &rows, figures_from) {
+        Ok(files) => written.extend(files),
+        Err(e) => {
+            eprintln!("ridx: figures: {e}");
+            return ExitCode::FAILURE;
+        }
+    }
+    let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+    eprintln!("ridx: wrote {}", names.join(", "));
+    print_text(&text)
 }

@@ -252,9 +252,13 @@ impl AircraftTerms {
                 .accuracy_bound_m
                 .and_then(|a| valid(a.value).map(|v| (v, a.source)))
                 .unwrap_or((bound_loc, Source::Fallback)),
+            // An explicit error bound is used as it is; else k·σ; else the bound.
             Profile::Candidate1 | Profile::Candidate2 | Profile::Candidate3 => state
-                .sigma_h_m
-                .and_then(|s| valid(s.value).map(|v| (params.confidence_factor * v, s.source)))
+                .error_bound_m
+                .and_then(|e| valid(e.value).map(|v| (v, e.source)))
+                .or_else(|| {
+                    state.sigma_h_m.and_then(|s| valid(s.value).map(|v| (params.confidence_factor * v, s.source)))
+                })
                 .unwrap_or((bound_loc, Source::Fallback)),
         };
 
@@ -496,6 +500,27 @@ pub(crate) mod tests {
         for p in Profile::ALL {
             assert!(pair_radius(p, &huge, &huge, &P).radius_m.is_finite());
         }
+    }
+
+    #[test]
+    fn error_bound_is_used_as_is() {
+        let a = full(0.0, 0.0, 2.0, 1.0, [10.0, 0.0], 1.0);
+        let b = full(100.0, 0.0, 4.0, 2.0, [-20.0, 0.0], 0.5);
+        // ε_a = 0.7 m given as a bound: no factor k; b keeps 3 × 2 m.
+        let ea = a.with_error_bound(0.7, Source::Extension);
+        for p in [Profile::Candidate1, Profile::Candidate2, Profile::Candidate3] {
+            let r = pair_radius(p, &ea, &b, &P);
+            assert_eq!(r.localization_m, 0.7 + 6.0, "{p:?}");
+            assert_eq!(r.sources.localization, [Source::Extension; 2]);
+            assert_eq!(r.radius_m, pair_radius(p, &a, &b, &P).radius_m - 3.0 + 0.7);
+        }
+        // The bound profiles ignore it; an invalid bound falls back to k·σ, then 40 m.
+        assert_eq!(pair_radius(Profile::RemoteId, &ea, &b, &P), pair_radius(Profile::RemoteId, &a, &b, &P));
+        assert_eq!(pair_radius(Profile::Mac, &ea, &b, &P), pair_radius(Profile::Mac, &a, &b, &P));
+        let bad = a.with_error_bound(f64::NAN, Source::Extension);
+        assert_eq!(pair_radius(Profile::Candidate2, &bad, &b, &P), pair_radius(Profile::Candidate2, &a, &b, &P));
+        let bare = AircraftState::at(0.0, 0.0, Source::Location).with_error_bound(-1.0, Source::Extension);
+        assert_eq!(pair_radius(Profile::Candidate2, &bare, &bare, &P).localization_m, 80.0);
     }
 
     #[test]

@@ -137,6 +137,11 @@ pub struct AircraftState {
     pub airframe: Option<Sourced<Airframe>>,
     /// Horizontal 1-σ position error (m), as the Candidate extension carries it.
     pub sigma_h_m: Option<Sourced<f64>>,
+    /// Horizontal position error already stated as a bound ε (m): used as the
+    /// localization term of Candidates 1–3 as it is (no confidence factor), in
+    /// preference to `sigma_h_m`. The study's `realised` reading: the aircraft
+    /// knows its error |X| and sends it (`spec/unmac.md` §2).
+    pub error_bound_m: Option<Sourced<f64>>,
     /// Horizontal accuracy bound (m) from the standard's accuracy class: the
     /// 95 % bound the class names (see [`horizontal_accuracy_bound_m`]).
     pub accuracy_bound_m: Option<Sourced<f64>>,
@@ -155,6 +160,7 @@ impl AircraftState {
             velocity: None,
             airframe: None,
             sigma_h_m: None,
+            error_bound_m: None,
             accuracy_bound_m: None,
             interval_s: None,
             airborne: true,
@@ -182,6 +188,12 @@ impl AircraftState {
     /// Set the horizontal 1-σ error.
     pub const fn with_sigma_h(mut self, sigma_m: f64, source: Source) -> Self {
         self.sigma_h_m = Some(Sourced::new(sigma_m, source));
+        self
+    }
+
+    /// Set the horizontal error bound ε (m), used as is by Candidates 1–3.
+    pub const fn with_error_bound(mut self, bound_m: f64, source: Source) -> Self {
+        self.error_bound_m = Some(Sourced::new(bound_m, source));
         self
     }
 

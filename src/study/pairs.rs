@@ -1,0 +1,509 @@
+//! Every pair of a batch, every profile and every Δt, from one evaluation.
+//!
+//! Each aircraft is resolved once per profile ([`AircraftTerms::resolve`] on
+//! its decoded state); a pair's CPA is computed once over the common airborne
+//! interval, and all verdicts come from it: the constant-radius profiles by
+//! comparing `d_min` with `r = A + L + (V_i + V_j)·Δt` (the same operations as
+//! [`crate::evaluation::combine`]), Candidate 3 by the closed form of
+//! [`candidate3_min_margin`].
+//!
+//! The pre-filter ([`Fleet::for_each_event`]) keeps a pair only if its
+//! distance at the CPA is within the sum of the two aircraft's **reaches**
+//! `h = max over profiles of (A/2 + L) + Δt_max·max(V, |v̂|)`, which bound every
+//! radius of every profile at every requested Δt from above (with slack for
+//! rounding). It runs over structure-of-arrays columns in a loop without
+//! branches that the compiler vectorises, then evaluates only the kept pairs.
+//! [`Fleet::for_each_event_exhaustive`] evaluates every pair; tests hold both
+//! equal.
+
+use crate::evaluation::encounter::candidate3_root;
+use crate::evaluation::{AircraftState, AircraftTerms, Parameters, Profile};
+
+use super::model::Flight;
+
+/// The study's profiles, in the order of the results.
+pub const PROFILES: [Profile; 6] = [
+    Profile::Mac,
+    Profile::RemoteId,
+    Profile::RemoteIdAccuracy,
+    Profile::Candidate1,
+    Profile::Candidate2,
+    Profile::Candidate3,
+];
+/// Index of Candidate 3 in [`PROFILES`].
+const C3: usize = 5;
+/// Most intervals one evaluation handles: a pair's verdicts are one `u64`
+/// of `PROFILES.len()` bits per interval.
+pub const MAX_INTERVALS: usize = 10;
+
+/// Bit of profile `p` (index into [`PROFILES`]) at interval `k`.
+#[inline]
+pub const fn verdict_bit(k: usize, p: usize) -> u64 {
+    1 << (k * PROFILES.len() + p)
+}
+
+/// Relative slack of a reach (covers rounding between the pre-filter's and
+/// the exact evaluation's arithmetic).
+const REACH_RELATIVE_SLACK: f64 = 1e-9;
+/// Absolute slack of a reach (m).
+const REACH_ABSOLUTE_SLACK: f64 = 1e-3;
+
+/// One resolved aircraft term set per profile.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Terms {
+    airframe: f64,
+    localization: f64,
+    speed: f64,
+}
+
+/// A batch's aircraft, resolved once, as columns.
+#[derive(Debug, Default, Clone)]
+pub struct Fleet {
+    // Pre-filter columns: position extrapolated to t = 0, velocity, airborne
+    // interval, reach.
+    x0: Vec<f64>,
+    y0: Vec<f64>,
+    vx: Vec<f64>,
+    vy: Vec<f64>,
+    t_start: Vec<f64>,
+    t_end: Vec<f64>,
+    reach: Vec<f64>,
+    // Exact evaluation: the track as the evaluator's `Track` has it.
+    start: Vec<[f64; 2]>,
+    terms: Vec<[Terms; 6]>,
+    /// Candidate 3's decoded velocity, NaN when unknown.
+    c3_velocity: Vec<[f64; 2]>,
+    /// `|v̂|` (0 when unknown).
+    c3_speed: Vec<f64>,
+    intervals: Vec<f64>,
+    /// Index of the largest interval.
+    k_max: usize,
+    /// MAC's bit at every interval.
+    every_interval: u64,
+    flags: Vec<u8>,
+}
+
+impl Fleet {
+    /// Number of aircraft.
+    pub fn len(&self) -> usize {
+        self.x0.len()
+    }
+
+    /// No aircraft.
+    pub fn is_empty(&self) -> bool {
+        self.x0.is_empty()
+    }
+
+    /// The intervals Δt (s) the verdicts use, as decoded.
+    pub fn intervals(&self) -> &[f64] {
+        &self.intervals
+    }
+
+    /// Fill from flights and their decoded states; `intervals` are the
+    /// decoded Δt values (at most [`MAX_INTERVALS`], the same for every
+    /// aircraft).
+    pub fn build(&mut self, flights: &[Flight], states: &[AircraftState], intervals: &[f64], params: &Parameters) {
+        assert!(intervals.len() <= MAX_INTERVALS && flights.len() == states.len());
+        self.clear();
+        self.intervals.extend_from_slice(intervals);
+        self.every_interval = (0..intervals.len()).map(|k| verdict_bit(k, 0)).sum();
+        self.k_max = (0..intervals.len()).fold(0, |m, k| if intervals[k] > intervals[m] { k } else { m });
+        let dt_max = intervals.iter().copied().fold(0.0, f64::max);
+        for (f, s) in flights.iter().zip(states) {
+            let s = s.with_interval(intervals.first().copied().unwrap_or(1.0), crate::evaluation::Source::Extension);
+            let mut terms = [Terms::default(); 6];
+            let mut velocity = [f64::NAN; 2];
+            let mut base = 0.0f64;
+            let mut speed = 0.0f64;
+            for (p, profile) in PROFILES.iter().enumerate() {
+                let t = AircraftTerms::resolve(*profile, &s, params);
+                terms[p] = Terms { airframe: t.airframe_m, localization: t.localization_m, speed: t.speed_mps };
+                base = base.max(t.airframe_m * 0.5 + t.localization_m);
+                speed = speed.max(t.speed_mps);
+                if let (C3, Some(v)) = (p, t.velocity) {
+                    velocity = v;
+                }
+            }
+            let c3_speed = if velocity[0].is_nan() {
+                0.0
+            } else {
+                libm::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1])
+            };
+            let reach = (base + dt_max * speed.max(c3_speed)) * (1.0 + REACH_RELATIVE_SLACK) + REACH_ABSOLUTE_SLACK;
+            self.x0.push(f.start[0] - f.velocity[0] * f.takeoff_s);
+            self.y0.push(f.start[1] - f.velocity[1] * f.takeoff_s);
+            self.vx.push(f.velocity[0]);
+            self.vy.push(f.velocity[1]);
+            self.t_start.push(f.takeoff_s);
+            self.t_end.push(f.landing_s());
+            self.reach.push(reach);
+            self.start.push(f.start);
+            self.terms.push(terms);
+            self.c3_velocity.push(velocity);
+            self.c3_speed.push(c3_speed);
+        }
+        self.flags.resize(flights.len(), 0);
+    }
+
+    fn clear(&mut self) {
+        for v in [&mut self.x0, &mut self.y0, &mut self.vx, &mut self.vy, &mut self.t_start, &mut self.t_end] {
+            v.clear();
+        }
+        self.reach.clear();
+        self.start.clear();
+        self.terms.clear();
+        self.c3_velocity.clear();
+        self.c3_speed.clear();
+        self.intervals.clear();
+        self.flags.clear();
+    }
+
+    /// Every verdict of the pair `(i, j)`: bit [`verdict_bit`]`(k, p)` is set
+    /// when profile `p` is violated at interval `k`. 0 when the two are never
+    /// airborne together.
+    pub fn evaluate(&self, i: usize, j: usize) -> u64 {
+        let t0 = self.t_start[i].max(self.t_start[j]);
+        let t1 = self.t_end[i].min(self.t_end[j]);
+        // Never airborne together (or a NaN time).
+        if t0.partial_cmp(&t1).is_none_or(|o| o.is_gt()) {
+            return 0;
+        }
+        // The relative geometry exactly as `encounter::cpa` computes it.
+        let (si, sj) = (self.start[i], self.start[j]);
+        let (vi, vj) = ([self.vx[i], self.vy[i]], [self.vx[j], self.vy[j]]);
+        let (di, dj) = (t0 - self.t_start[i], t0 - self.t_start[j]);
+        let pa = [si[0] + vi[0] * di, si[1] + vi[1] * di];
+        let pb = [sj[0] + vj[0] * dj, sj[1] + vj[1] * dj];
+        let p = [pb[0] - pa[0], pb[1] - pa[1]];
+        let v = [vj[0] - vi[0], vj[1] - vi[1]];
+        let w2 = v[0] * v[0] + v[1] * v[1];
+        let len = t1 - t0;
+        let tau = if w2 > 0.0 { -(p[0] * v[0] + p[1] * v[1]) / w2 } else { 0.0 };
+        let tc = tau.clamp(0.0, len);
+        let (x, y) = (p[0] + v[0] * tc, p[1] + v[1] * tc);
+        let d_min = libm::sqrt(x * x + y * y);
+
+        let (ti, tj) = (&self.terms[i], &self.terms[j]);
+        let intervals = &self.intervals[..];
+        let mut out = 0u64;
+        // MAC: mobility term 0, the same verdict at every Δt.
+        let mac = d_min < (ti[0].airframe + tj[0].airframe) * 0.5 + (ti[0].localization + tj[0].localization) + 0.0;
+        out |= u64::from(mac) * self.every_interval;
+        // The constant-radius profiles, without branches: r = A + L + (V_i + V_j)·Δt
+        // with the operations of `combine`.
+        for pi in 1..C3 {
+            let (a, b) = (&ti[pi], &tj[pi]);
+            let airframe = (a.airframe + b.airframe) * 0.5;
+            let localization = a.localization + b.localization;
+            let speed_sum = a.speed + b.speed;
+            for (k, &dt) in intervals.iter().enumerate() {
+                out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, pi);
+            }
+        }
+        let (a, b) = (&ti[C3], &tj[C3]);
+        let airframe = (a.airframe + b.airframe) * 0.5;
+        let localization = a.localization + b.localization;
+        let (vi_hat, vj_hat) = (self.c3_velocity[i], self.c3_velocity[j]);
+        if vi_hat[0].is_nan() || vj_hat[0].is_nan() {
+            // Direction unknown: Candidate 2's radius.
+            let speed_sum = a.speed + b.speed;
+            for (k, &dt) in intervals.iter().enumerate() {
+                out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, C3);
+            }
+            return out;
+        }
+        let a_term = airframe + localization;
+        if d_min < a_term {
+            return out | (self.every_interval << C3);
+        }
+        let vhat = [vj_hat[0] - vi_hat[0], vj_hat[1] - vi_hat[1]];
+        // margin ≥ d_min − a − Δt·|Δv̂|: the closed form only where that is negative.
+        let closing_max = libm::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1]) * (1.0 + 1e-9) + 1e-9;
+        if d_min - a_term >= intervals[self.k_max] * closing_max {
+            return out;
+        }
+        for (k, &dt) in intervals.iter().enumerate() {
+            if d_min - a_term < dt * closing_max && candidate3_min_margin(p, v, vhat, len, dt, a_term, d_min) < 0.0 {
+                out |= verdict_bit(k, C3);
+            }
+        }
+        out
+    }
+
+    /// Calls `f(i, j, verdicts)` for every pair with at least one violation,
+    /// `i < j`, in order of `i` then `j`: the pre-filtered pipeline.
+    pub fn for_each_event(&mut self, mut f: impl FnMut(usize, usize, u64)) {
+        let n = self.len();
+        let mut flags = core::mem::take(&mut self.flags);
+        flags.resize(n, 0);
+        for i in 0..n {
+            self.prefilter_row(i, &mut flags[i + 1..]);
+            for (off, &keep) in flags[i + 1..].iter().enumerate() {
+                if keep != 0 {
+                    let j = i + 1 + off;
+                    let v = self.evaluate(i, j);
+                    if v != 0 {
+                        f(i, j, v);
+                    }
+                }
+            }
+        }
+        self.flags = flags;
+    }
+
+    /// Calls `f(i, j, verdicts)` for every pair with at least one violation,
+    /// evaluating every pair (the reference for the pre-filter).
+    pub fn for_each_event_exhaustive(&self, mut f: impl FnMut(usize, usize, u64)) {
+        for i in 0..self.len() {
+            for j in i + 1..self.len() {
+                let v = self.evaluate(i, j);
+                if v != 0 {
+                    f(i, j, v);
+                }
+            }
+        }
+    }
+
+    /// `flags[o] = 1` when pair `(i, i + 1 + o)` may come within the sum of
+    /// the reaches while both are airborne. No branches: vectorised.
+    #[inline(never)]
+    fn prefilter_row(&self, i: usize, flags: &mut [u8]) {
+        let lo = i + 1;
+        let n = lo + flags.len();
+        let (xi, yi, vxi, vyi) = (self.x0[i], self.y0[i], self.vx[i], self.vy[i]);
+        let (tsi, tei, hi) = (self.t_start[i], self.t_end[i], self.reach[i]);
+        let cols = self.x0[lo..n]
+            .iter()
+            .zip(&self.y0[lo..n])
+            .zip(&self.vx[lo..n])
+            .zip(&self.vy[lo..n])
+            .zip(&self.t_start[lo..n])
+            .zip(&self.t_end[lo..n])
+            .zip(&self.reach[lo..n]);
+        for (flag, ((((((&x, &y), &vx), &vy), &tsj), &tej), &hj)) in flags.iter_mut().zip(cols) {
+            let px = x - xi;
+            let py = y - yi;
+            let wx = vx - vxi;
+            let wy = vy - vyi;
+            // Plain comparisons (not f64::max's NaN rules): one instruction each.
+            let t0 = if tsj > tsi { tsj } else { tsi };
+            let t1 = if tej < tei { tej } else { tei };
+            let w2 = wx * wx + wy * wy;
+            let pw = px * wx + py * wy;
+            // w2 = 0 gives NaN or ±∞: NaN fails `>` and becomes t0.
+            let t = -pw / w2;
+            let t = if t > t0 { t } else { t0 };
+            let t = if t < t1 { t } else { t1 };
+            let qx = px + wx * t;
+            let qy = py + wy * t;
+            let h = hj + hi;
+            *flag = ((qx * qx + qy * qy <= h * h) & (t0 <= t1)) as u8;
+        }
+    }
+}
+
+/// The smallest margin `d(t) − a − Δt·max(0, s(t))` over the common interval,
+/// with the receiver's closing speed `s = −(q·Δv̂)/|q|` from the **decoded**
+/// relative velocity `Δv̂` while `q(t) = p + v·t` follows the true one.
+///
+/// With `w = |v|`, `v⊥ = (−v_y, v_x)`, `c = p·v⊥`, `m = |c|/w`, write
+/// `Δv̂ = α·v + β·v⊥` and `u = w·(τ − t)` (the along-track distance before the
+/// CPA): `d = √(u² + m²)` and `s = (α·w·u − β·c)/d`. Where `s > 0` the margin
+/// is `g(u) − a`, `g = d − Δt(αwu − βc)/d`, and `g' = 0` is the depressed cubic
+/// `u³ + (m² − Δt·β·c)·u − Δt·α·w·m² = 0` — for `Δv̂ = v` (`α = 1, β = 0`) the
+/// paper's `u³ + m²u − k·m² = 0`, solved by
+/// [`candidate3_root`]. Where `s ≤ 0` the margin is `d − a`, smallest at the
+/// CPA. So the minimum is among: the interval's ends, the CPA, the point where
+/// `s` changes sign, and the cubic's real roots; each is evaluated at its
+/// instant (clipped into the interval). `d_min` is the CPA distance already
+/// computed.
+pub fn candidate3_min_margin(p: [f64; 2], v: [f64; 2], vhat: [f64; 2], len: f64, dt: f64, a: f64, d_min: f64) -> f64 {
+    let margin_at = |t: f64| {
+        let t = t.clamp(0.0, len);
+        let q = [p[0] + v[0] * t, p[1] + v[1] * t];
+        let d2 = q[0] * q[0] + q[1] * q[1];
+        let s = if d2 > 0.0 {
+            -(q[0] * vhat[0] + q[1] * vhat[1]) / libm::sqrt(d2)
+        } else {
+            libm::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1])
+        };
+        libm::sqrt(d2) - (a + (if s > 0.0 { s } else { 0.0 }) * dt)
+    };
+    let mut best = (d_min - a).min(margin_at(0.0)).min(margin_at(len));
+    let w2 = v[0] * v[0] + v[1] * v[1];
+    if w2.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+        // Constant geometry: the ends are every instant.
+        return best;
+    }
+    let w = libm::sqrt(w2);
+    let tau = -(p[0] * v[0] + p[1] * v[1]) / w2;
+    let c = p[0] * -v[1] + p[1] * v[0];
+    let m2 = c * c / w2;
+    let alpha = (vhat[0] * v[0] + vhat[1] * v[1]) / w2;
+    let beta = (vhat[0] * -v[1] + vhat[1] * v[0]) / w2;
+    let time_of = |u: f64| tau - u / w;
+    // Where s changes sign: α·w·u = β·c.
+    if alpha != 0.0 {
+        best = best.min(margin_at(time_of(beta * c / (alpha * w))));
+    }
+    let big_p = m2 - dt * beta * c;
+    let big_q = dt * alpha * w * m2;
+    let mut roots = [f64::NAN; 3];
+    if big_p > 0.0 {
+        // One real root; odd in Q, so solve for |Q| with the paper's form.
+        let r = candidate3_root(libm::sqrt(big_p), libm::fabs(big_q) / big_p);
+        roots[0] = if big_q < 0.0 { -r } else { r };
+    } else {
+        depressed_cubic_roots(big_p, big_q, &mut roots);
+    }
+    for u in roots {
+        if u.is_finite() {
+            best = best.min(margin_at(time_of(u)));
+        }
+    }
+    best
+}
+
+/// Real roots of `u³ + P·u − Q = 0` for `P ≤ 0` (Cardano / Viète).
+fn depressed_cubic_roots(p: f64, q: f64, out: &mut [f64; 3]) {
+    let disc = (q / 2.0) * (q / 2.0) + (p / 3.0) * (p / 3.0) * (p / 3.0);
+    if disc > 0.0 || p == 0.0 {
+        let s = libm::sqrt(disc.max(0.0));
+        out[0] = libm::cbrt(q / 2.0 + s) + libm::cbrt(q / 2.0 - s);
+    } else {
+        let r = 2.0 * libm::sqrt(-p / 3.0);
+        // u = r·cos(θ): cos 3θ = 4·Q/(r³)·… ; for u³ + pu − q: cos 3θ = (3q/(2p))·√(−3/p)·(−1).
+        let arg = ((-3.0 * q / (2.0 * p)) * libm::sqrt(-3.0 / p)).clamp(-1.0, 1.0);
+        let phi = libm::acos(arg) / 3.0;
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = r * libm::cos(phi - 2.0 * core::f64::consts::PI * k as f64 / 3.0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::evaluation::encounter::{self, Track};
+    use crate::evaluation::{Source, pair_radius};
+    use proptest::prelude::*;
+
+    #[test]
+    fn cubic_roots() {
+        for &(p, q) in &[(-3.0, 0.5), (-3.0, -1.0), (-1.0, 5.0), (0.0, 8.0), (-12.0, 16.0), (-0.5, 0.0)] {
+            let mut r = [f64::NAN; 3];
+            depressed_cubic_roots(p, q, &mut r);
+            let mut found = 0;
+            for u in r.into_iter().filter(|u| u.is_finite()) {
+                let f = u * u * u + p * u - q;
+                assert!(f.abs() < 1e-9 * (1.0 + q.abs()), "p={p} q={q} u={u} f={f}");
+                found += 1;
+            }
+            assert!(found >= 1);
+        }
+    }
+
+    /// The margin by dense time stepping of the library's instantaneous
+    /// radius: positions from the true relative track, the closing speed from
+    /// the decoded velocities.
+    fn stepped(p: [f64; 2], v: [f64; 2], va: [f64; 2], vb: [f64; 2], len: f64, dt: f64, a: f64) -> f64 {
+        let params = Parameters::default();
+        let at = |t: f64| {
+            let q = [p[0] + v[0] * t, p[1] + v[1] * t];
+            let sa = AircraftState::at(0.0, 0.0, Source::Truth)
+                .with_airframe(a, false, Source::Truth)
+                .with_error_bound(0.0, Source::Truth)
+                .with_speed(0.0, Source::Truth)
+                .with_velocity(va[0], va[1], Source::Truth)
+                .with_interval(dt, Source::Truth);
+            let sb = AircraftState { position: AircraftState::at(q[0], q[1], Source::Truth).position, ..sa }
+                .with_velocity(vb[0], vb[1], Source::Truth);
+            let r = pair_radius(Profile::Candidate3, &sa, &sb, &params).radius_m;
+            libm::sqrt(q[0] * q[0] + q[1] * q[1]) - r
+        };
+        let (mut lo, mut hi) = (0.0, len);
+        let mut best = f64::INFINITY;
+        for _ in 0..10 {
+            let n = 2000;
+            let h = (hi - lo) / n as f64;
+            let mut bi = 0;
+            for i in 0..=n {
+                let m = at(lo + h * i as f64);
+                if m < best {
+                    best = m;
+                    bi = i;
+                }
+            }
+            let c = lo + h * bi as f64;
+            (lo, hi) = ((c - h).max(0.0), (c + h).min(len));
+        }
+        best
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// The closed form with decoded velocities (1° and 0.25 m/s off the
+        /// truth, or far off) equals dense time stepping of the library's
+        /// radius. The margin can have two local minima when Δv̂ ≠ Δv, so the
+        /// stepping zooms on the best of a fine grid; the closed form must
+        /// never be above it and within 1 mm of it.
+        #[test]
+        fn closed_form_equals_time_stepping(
+            p in prop::array::uniform2(-800.0..800.0f64),
+            v in prop::array::uniform2(-60.0..60.0f64),
+            err in prop::array::uniform2(-1.0..1.0f64),
+            scale in prop_oneof![Just(0.0), Just(0.3), Just(30.0)],
+            len in 1.0..200.0f64,
+            dt in 0.01..5.0f64,
+            a in 0.0..20.0f64,
+        ) {
+            let va = [3.0, -2.0];
+            let vb = [va[0] + v[0] + scale * err[0], va[1] + v[1] + scale * err[1]];
+            let vhat = [vb[0] - va[0], vb[1] - va[1]];
+            let w2 = v[0] * v[0] + v[1] * v[1];
+            let tau = if w2 > 0.0 { -(p[0] * v[0] + p[1] * v[1]) / w2 } else { 0.0 };
+            let tc = tau.clamp(0.0, len);
+            let d_min = libm::hypot(p[0] + v[0] * tc, p[1] + v[1] * tc);
+            // The library's radius: airframe a (half-sum of a and a), no error, no speed.
+            let closed = candidate3_min_margin(p, v, vhat, len, dt, a, d_min);
+            let step = stepped(p, v, va, vb, len, dt, a);
+            prop_assert!(closed <= step + 1e-9, "closed {} stepped {}", closed, step);
+            prop_assert!(step - closed <= 1e-3, "closed {} stepped {}", closed, step);
+        }
+
+        /// Without quantisation (Δv̂ = Δv) the closed form is the library's
+        /// `encounter::evaluate` margin.
+        #[test]
+        fn equals_the_library_encounter(
+            s in prop::array::uniform4(0.0..3000.0f64),
+            vel in prop::array::uniform4(-50.0..50.0f64),
+            ts in prop::array::uniform2(0.0..50.0f64),
+            dur in prop::array::uniform2(1.0..200.0f64),
+            dt in 0.01..2.0f64,
+            af in prop::array::uniform2(0.0..7.5f64),
+        ) {
+            let ta = Track { start: [s[0], s[1]], velocity: [vel[0], vel[1]], t_start_s: ts[0], t_end_s: ts[0] + dur[0] };
+            let tb = Track { start: [s[2], s[3]], velocity: [vel[2], vel[3]], t_start_s: ts[1], t_end_s: ts[1] + dur[1] };
+            let st = |t: &Track, d: f64| AircraftState::at(0.0, 0.0, Source::Truth)
+                .with_airframe(d, false, Source::Truth)
+                .with_error_bound(1.0, Source::Truth)
+                .with_speed(libm::hypot(t.velocity[0], t.velocity[1]), Source::Truth)
+                .with_velocity(t.velocity[0], t.velocity[1], Source::Truth)
+                .with_interval(dt, Source::Truth);
+            let (sa, sb) = (st(&ta, af[0]), st(&tb, af[1]));
+            let params = Parameters::default();
+            let Some(lib) = encounter::evaluate(Profile::Candidate3, &ta, &tb, &sa, &sb, &params) else {
+                return Ok(());
+            };
+            let (t0, t1) = encounter::common_interval(&ta, &tb).unwrap();
+            let pa = ta.position_at(t0);
+            let pb = tb.position_at(t0);
+            let p = [pb[0] - pa[0], pb[1] - pa[1]];
+            let v = [tb.velocity[0] - ta.velocity[0], tb.velocity[1] - ta.velocity[1]];
+            let a = (af[0] + af[1]) * 0.5 + 2.0;
+            let ours = candidate3_min_margin(p, v, v, t1 - t0, dt, a, lib.cpa.distance_m);
+            prop_assert!((ours - lib.min_margin_m).abs() < 1e-7, "ours {} library {}", ours, lib.min_margin_m);
+        }
+    }
+}
