@@ -1,6 +1,7 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod figures;
 pub mod study;
 
 use serde_json::{Value, json};

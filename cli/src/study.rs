@@ -302,22 +302,6 @@ pub fn write_figures(
     rows: &[RateResult],
     run: Option<&StudyConfig>,
 ) -> Result<Vec<PathBuf>, String> {
-    #[cfg(not(feature = "figures"))]
-    {
-        let _ = (dir, config, rows, run);
-        Ok(Vec::new())
-    }
-    #[cfg(feature = "figures")]
-    write_figures_with_plotters(dir, config, rows, run)
-}
-
-#[cfg(feature = "figures")]
-fn write_figures_with_plotters(
-    dir: &Path,
-    config: &StudyConfig,
-    rows: &[RateResult],
-    run: Option<&StudyConfig>,
-) -> Result<Vec<PathBuf>, String> {
     use crate::figures::{FigureInputs, RadiusSample, RateRow, write_all};
     let _ = config;
     let rates: Vec<RateRow> = rows
