@@ -204,7 +204,12 @@ fn profile_style(name: &str) -> ProfileStyle {
         }
         None => ProfileStyle {
             order: PROFILES.len(),
-            label: name.into(),
+            // A legend line stays on the canvas.
+            label: if name.chars().count() > 28 {
+                name.chars().take(27).chain(std::iter::once('…')).collect()
+            } else {
+                name.into()
+            },
             color: if name.is_empty() { GREY } else { SKY_BLUE },
             mark: Mark::Circle,
             line_width: 2,
@@ -656,7 +661,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                 ),
                 color: BLUE,
                 dashed: false,
-                points: sample_curve(|x| airframe.pdf(x), 8.5, 850),
+                points: sample_curve(|x| airframe.pdf(x), 8.5, 340),
             }],
             &[Bound { x: 7.5, label: "Remote ID: 7.5 m".into() }],
             false,
@@ -676,7 +681,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                     ),
                     color,
                     dashed,
-                    points: sample_curve(|x| h.pdf(x), 90.0, 1800),
+                    points: sample_curve(|x| h.pdf(x), 90.0, 900),
                 });
             }
         }
@@ -707,7 +712,7 @@ pub fn components_svg() -> Result<String, FigureError> {
                 ),
                 color: REDDISH_PURPLE,
                 dashed: false,
-                points: sample_curve(|x| mobility_pdf(dt, x), 140.0, 1400),
+                points: sample_curve(|x| mobility_pdf(dt, x), 140.0, 700),
             }],
             &[],
             true,
@@ -894,7 +899,8 @@ impl Distribution {
     fn violin(&self) -> Vec<(f64, f64)> {
         let logs: Vec<f64> = self.sorted.iter().map(|r| r.log10()).collect();
         let (lo, hi) = (quantile_sorted(&logs, 0.005), quantile_sorted(&logs, 0.995));
-        if !(hi - lo > 1e-9) {
+        // The draws are finite (drawable), so the comparison is total.
+        if hi - lo <= 1e-9 {
             return vec![(lo, 1.0)];
         }
         let n = logs.len() as f64;
@@ -1115,6 +1121,9 @@ struct RatePoint {
     ci: Option<(f64, f64)>,
 }
 
+/// The lines of one Δt panel: (profile name, points by density).
+type ProfileLines = Vec<(String, Vec<RatePoint>)>;
+
 /// Paper Fig. 5b as SVG.
 pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
     let mut dropped = 0usize;
@@ -1138,7 +1147,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
             .or_default()
             .push(RatePoint { density: r.density_per_km2, rate: r.per_flight_hour, ci });
     }
-    let mut groups: Vec<(f64, Vec<(String, Vec<RatePoint>)>)> = by_interval
+    let mut groups: Vec<(f64, ProfileLines)> = by_interval
         .into_iter()
         .map(|(bits, profiles)| {
             let lines = profiles
@@ -1166,17 +1175,20 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
     profiles.sort();
     profiles.dedup();
     let heading = "Events per flight hour against traffic density";
-    let panel_w = 470u32;
-    let width = 330 + panel_w * groups.len().max(1) as u32;
+    // One panel per Δt, at most four to a row.
+    let cols = groups.len().clamp(1, 4);
+    let rows_of_panels = groups.len().div_ceil(cols).max(1);
+    let width = 330 + 470 * cols as u32;
+    let height = 52 + 648 * rows_of_panels as u32;
 
-    render(FIG5B_RATES, (width, 700), |root| {
+    render(FIG5B_RATES, (width, height), |root| {
         if groups.is_empty() {
             return empty_figure(root, heading, "no row with a density, Δt and rate to draw");
         }
         title(root, heading)?;
         let (_, body) = root.split_vertically(52);
         let (plots, side) = body.split_horizontally(width - 330);
-        let panels = plots.split_evenly((1, groups.len()));
+        let panels = plots.split_evenly((rows_of_panels, cols));
         let (y_lo, y_hi) = match (
             positive.iter().copied().fold(f64::INFINITY, f64::min),
             positive.iter().copied().fold(0.0, f64::max),
@@ -1193,7 +1205,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
                 .margin(12)
                 .margin_right(18)
                 .x_label_area_size(62)
-                .y_label_area_size(if gi == 0 { 92 } else { 58 })
+                .y_label_area_size(if gi % cols == 0 { 92 } else { 58 })
                 .build_cartesian_2d(log_axis(x_lo, x_hi).log_scale(), log_axis(y_lo, y_hi).log_scale())?;
             let y_fmt = |v: &f64| power_label(*v);
             let x_fmt = |_: &f64| String::new();
@@ -1203,7 +1215,7 @@ pub fn rates_svg(rows: &[RateRow]) -> Result<String, FigureError> {
                 .x_labels(0)
                 .x_label_formatter(&x_fmt)
                 .x_desc("density λ (aircraft per km²)")
-                .y_desc(if gi == 0 { "events per flight hour (log scale)" } else { "" })
+                .y_desc(if gi % cols == 0 { "events per flight hour (log scale)" } else { "" })
                 .label_style(font(18.0))
                 .axis_desc_style(font(20.0))
                 .bold_line_style(GRID_BOLD)
