@@ -102,8 +102,30 @@ impl Fleet {
     /// Fill from flights and their decoded states; `intervals` are the
     /// decoded Δt values (at most [`MAX_INTERVALS`], the same for every
     /// aircraft).
-    pub fn build(&mut self, flights: &[Flight], states: &[AircraftState], intervals: &[f64], params: &Parameters) {
-        assert!(intervals.len() <= MAX_INTERVALS && flights.len() == states.len());
+    ///
+    /// Refused (nothing built): no interval or more than [`MAX_INTERVALS`],
+    /// or not one state per flight.
+    pub fn build(
+        &mut self,
+        flights: &[Flight],
+        states: &[AircraftState],
+        intervals: &[f64],
+        params: &Parameters,
+    ) -> Result<(), super::sweep::StudyError> {
+        if intervals.is_empty() || intervals.len() > MAX_INTERVALS {
+            return Err(super::sweep::StudyError::OutOfRange {
+                field: "intervals",
+                value: intervals.len().to_string(),
+                allowed: "1 to 10 intervals",
+            });
+        }
+        if flights.len() != states.len() {
+            return Err(super::sweep::StudyError::OutOfRange {
+                field: "states",
+                value: states.len().to_string(),
+                allowed: "one state per flight",
+            });
+        }
         self.clear();
         self.intervals.extend_from_slice(intervals);
         self.every_interval = (0..intervals.len()).map(|k| verdict_bit(k, 0)).sum();
@@ -143,6 +165,7 @@ impl Fleet {
             self.c3_speed.push(c3_speed);
         }
         self.flags.resize(flights.len(), 0);
+        Ok(())
     }
 
     fn clear(&mut self) {

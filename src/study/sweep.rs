@@ -320,7 +320,7 @@ fn batch_counts_in(
     scratch: &mut Scratch,
 ) -> Result<DensityCounts, StudyError> {
     prepare(config, plan.aircraft_per_batch, batch, scratch)?;
-    scratch.fleet.build(&scratch.flights, &scratch.states, intervals, &Parameters::default());
+    scratch.fleet.build(&scratch.flights, &scratch.states, intervals, &Parameters::default())?;
     let mut counts = DensityCounts::zero(intervals.len(), (batch, batch + 1));
     counts.flights = scratch.flights.len() as u64;
     counts.flight_ns = scratch.flights.iter().map(|f| u128::from(duration_ns(f.duration_s))).sum();

@@ -21,7 +21,7 @@ fn fleet_of(c: &StudyConfig, n: usize, batch: u64) -> (Vec<Flight>, Vec<Aircraft
         flights.iter().map(|f| aircraft_state(f, c.error, c.sigma_m, c.intervals_s[0], c.quantise).unwrap()).collect();
     let intervals: Vec<f64> = c.intervals_s.iter().map(|&d| wire_interval_s(d).unwrap()).collect();
     let mut fleet = Fleet::default();
-    fleet.build(&flights, &states, &intervals, &Parameters::default());
+    fleet.build(&flights, &states, &intervals, &Parameters::default()).unwrap();
     (flights, states, fleet)
 }
 
@@ -148,6 +148,21 @@ fn verdicts_equal_the_library_encounter() {
 }
 
 #[test]
+fn bad_fleet_inputs_are_refused() {
+    let (flights, states, mut fleet) = fleet_of(&config(&[2.0], 100), 20, 0);
+    let p = Parameters::default();
+    assert!(fleet.build(&flights, &states, &[], &p).is_err());
+    assert!(fleet.build(&flights, &states, &[0.1; 11], &p).is_err());
+    assert!(fleet.build(&flights, &states[1..], &[0.1], &p).is_err());
+    assert!(fleet.build(&flights, &states, &[0.1; 10], &p).is_ok());
+    let c = StudyConfig { intervals_s: vec![0.00001], ..config(&[2.0], 100) };
+    assert!(c.plan().unwrap_err().to_string().contains("intervals = 0.00001"));
+    assert!(config(&[0.1], 100).plan().unwrap_err().to_string().contains("densities = 0.1"));
+    assert!(config(&[2.0], 0).plan().is_err());
+    assert!(StudyConfig { takeoff: Takeoff::Window(f64::NAN), ..config(&[2.0], 10) }.plan().is_err());
+}
+
+#[test]
 fn sharded_and_merged_equals_unsharded() {
     let c = config(&[1.0, 7.0], 3000);
     let whole = run(&c, Shard::WHOLE, &|_| {}).unwrap();
@@ -223,7 +238,7 @@ fn analytic_rate_for_straight_tracks() {
     let states: Vec<_> = flights.iter().map(|f| exact(f, ErrorModel::Realised, sigma)).collect();
     let intervals = [1.0, 0.1];
     let mut fleet = Fleet::default();
-    fleet.build(&flights, &states, &intervals, &Parameters::default());
+    fleet.build(&flights, &states, &intervals, &Parameters::default()).unwrap();
     let central = |f: &Flight| f.start.iter().all(|&x| (650.0..2350.0).contains(&x));
     // (interval index, profile index): MAC, Candidate 2 at 0.1 s and 1 s, Remote ID at 1 s.
     let criteria = [(0, 0), (1, 4), (0, 4), (0, 1)];
