@@ -29,6 +29,8 @@ pub mod codec;
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub mod evaluation;
 pub mod receiving;
+#[cfg(feature = "study")]
+pub mod study;
 pub mod transport;
 #[cfg(feature = "trust")]
 pub mod trust;
