@@ -165,8 +165,9 @@ fn json_duplicate_keys_are_refused() {
 #[test]
 fn error_objects_keep_one_key_order_and_one_number_form() {
     const ORDER: [&str; 8] = ["kind", "field", "value", "min", "max", "unknown", "index", "message"];
-    let pack_with_a_short_slot = "f219020212000000000000000000000000000000000000000000000000";
-    let (out, _, _) = ridx(&["decode", "0212", "f21a01", pack_with_a_short_slot], b"");
+    // A pack whose one slot is an Authentication page 0 with last page index 255.
+    let pack_with_a_bad_slot = format!("f21901 2200{}", "ff".repeat(23));
+    let (out, _, _) = ridx(&["decode", "0212", "f21a01", &pack_with_a_bad_slot], b"");
     let (enc, _, _) = ridx(&["encode", &location_json("400")], b"");
     let mut objects: Vec<String> = Vec::new();
     for line in out.lines().chain(enc.lines()) {

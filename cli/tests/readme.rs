@@ -83,6 +83,12 @@ fn examples() -> Vec<Example> {
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("ridx-readme-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
+    // The README's commands are written from the repository root: its test
+    // data is reachable at the same relative path from the scratch folder.
+    let link = dir.join("tests");
+    if !link.exists() {
+        std::os::unix::fs::symlink(concat!(env!("CARGO_MANIFEST_DIR"), "/../tests"), &link).unwrap();
+    }
     dir
 }
 

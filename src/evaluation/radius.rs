@@ -564,12 +564,21 @@ pub(crate) mod tests {
             assert_eq!(r.sources.localization, [Source::Extension; 2]);
             assert_eq!(r.radius_m, pair_radius(p, &a, &b, &P).radius_m - 3.0 + 0.7);
         }
-        // The bound profiles ignore it; an invalid bound falls back to k·σ, then 40 m.
+        // The bound profiles ignore it. An invalid bound is conservative like
+        // every other present input: the largest value, never k·σ or 40 m.
         assert_eq!(pair_radius(Profile::RemoteId, &ea, &b, &P), pair_radius(Profile::RemoteId, &a, &b, &P));
         assert_eq!(pair_radius(Profile::Mac, &ea, &b, &P), pair_radius(Profile::Mac, &a, &b, &P));
-        let bad = a.with_error_bound(f64::NAN, Source::Extension);
-        assert_eq!(pair_radius(Profile::Candidate2, &bad, &b, &P), pair_radius(Profile::Candidate2, &a, &b, &P));
-        let bare = AircraftState::at(0.0, 0.0, Source::Location).with_error_bound(-1.0, Source::Extension);
+        for invalid in [f64::NAN, -1.0, f64::INFINITY] {
+            let bad = a.with_error_bound(invalid, Source::Extension);
+            let r = pair_radius(Profile::Candidate2, &bad, &b, &P);
+            assert_eq!(r.sources.localization[0], Source::Invalid);
+            assert!(
+                r.radius_m
+                    >= pair_radius(Profile::Candidate2, &a.with_error_bound(1e300, Source::Extension), &b, &P).radius_m
+            );
+        }
+        // Absent, the bound falls back to k·σ, then to 40 m.
+        let bare = AircraftState::at(0.0, 0.0, Source::Location);
         assert_eq!(pair_radius(Profile::Candidate2, &bare, &bare, &P).localization_m, 80.0);
     }
 
