@@ -4,7 +4,7 @@
 //! profile (`u64`), flight time in nanoseconds (`u128`, each flight rounded
 //! once) — so sums are associative: any split over threads, shards or
 //! machines gives the same totals bit for bit. Each batch draws from its own
-//! stream ([`batch_rng`](super::model::batch_rng)), so the split does not
+//! stream ([`batch_rng`]), so the split does not
 //! change what is drawn either.
 
 use rayon::prelude::*;
