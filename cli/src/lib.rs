@@ -350,14 +350,7 @@ pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result
     let sa = assemble(&ma, &frame, None).ok_or("aircraft A has no usable Location message")?;
     let sb = assemble(&mb, &frame, None).ok_or("aircraft B has no usable Location message")?;
     let distance = distance_m(&sa.state, &sb.state);
-    let order = [
-        Profile::Mac,
-        Profile::RemoteId,
-        Profile::RemoteIdAccuracy,
-        Profile::Candidate1,
-        Profile::Candidate2,
-        Profile::Candidate3,
-    ];
+    let order = Profile::REPORT_ORDER;
     let radii: Vec<_> = order.iter().map(|&p| pair_radius(p, &sa.state, &sb.state, &params)).collect();
     if as_json {
         let mut profiles = serde_json::Map::new();
@@ -379,12 +372,24 @@ pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result
     let mut out = String::new();
     let _ =
         writeln!(out, "distance {distance:.2} m; extension A: {}, B: {}", sa.extension.as_str(), sb.extension.as_str());
+    radius_table(&mut out, &radii, distance);
+    Ok(out)
+}
+
+/// The per-profile table of `ridx unmac`: each radius, its terms, and whether
+/// `distance_m` violates it.
+pub fn radius_table<'a>(
+    out: &mut String,
+    radii: impl IntoIterator<Item = &'a ridx::evaluation::Radius>,
+    distance_m: f64,
+) {
+    use std::fmt::Write;
     let _ = writeln!(
         out,
         "{:<20} {:>10} {:>10} {:>14} {:>10} {:>9}",
         "profile", "radius_m", "airframe_m", "localization_m", "mobility_m", "violated"
     );
-    for r in &radii {
+    for r in radii {
         let _ = writeln!(
             out,
             "{:<20} {:>10.2} {:>10.2} {:>14.2} {:>10.2} {:>9}",
@@ -393,10 +398,9 @@ pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result
             r.airframe_m,
             r.localization_m,
             r.mobility_m,
-            if r.is_violated_by(distance) { "yes" } else { "no" }
+            if r.is_violated_by(distance_m) { "yes" } else { "no" }
         );
     }
-    Ok(out)
 }
 
 /// Decodes a received payload as `ridx decode` does (a pack in lenient

@@ -158,14 +158,7 @@ pub fn unmac_with_policy(
     let (ja, sa) = Trust::judge(aa, &frame, &xa).ok_or("aircraft A has no usable Location message")?;
     let (jb, sb) = Trust::judge(ab, &frame, &xb).ok_or("aircraft B has no usable Location message")?;
     let distance = distance_m(&ja.state, &jb.state);
-    let order = [
-        Profile::Mac,
-        Profile::RemoteId,
-        Profile::RemoteIdAccuracy,
-        Profile::Candidate1,
-        Profile::Candidate2,
-        Profile::Candidate3,
-    ];
+    let order = Profile::REPORT_ORDER;
     let radii: Vec<_> = order.iter().map(|&p| trusted_pair_radius(policy, p, &ja, &jb, &params)).collect();
     let overrides = [apply_policy(policy, &ja, &params).1, apply_policy(policy, &jb, &params).1];
     let reasons = |x: &Assessment| x.reasons().map(|f| f.check.as_str()).collect::<Vec<_>>();
@@ -214,23 +207,6 @@ pub fn unmac_with_policy(
             if overridden.is_empty() { "-".into() } else { overridden.join(", ") }
         );
     }
-    let _ = writeln!(
-        out,
-        "{:<20} {:>10} {:>10} {:>14} {:>10} {:>9}",
-        "profile", "radius_m", "airframe_m", "localization_m", "mobility_m", "violated"
-    );
-    for t in &radii {
-        let r = &t.radius;
-        let _ = writeln!(
-            out,
-            "{:<20} {:>10.2} {:>10.2} {:>14.2} {:>10.2} {:>9}",
-            r.profile.as_str(),
-            r.radius_m,
-            r.airframe_m,
-            r.localization_m,
-            r.mobility_m,
-            if r.is_violated_by(distance) { "yes" } else { "no" }
-        );
-    }
+    crate::radius_table(&mut out, radii.iter().map(|t| &t.radius), distance);
     Ok(out)
 }

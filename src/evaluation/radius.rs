@@ -75,6 +75,17 @@ impl Profile {
         Profile::RemoteId,
     ];
 
+    /// Every profile in the order reports list them: the truth, the standard
+    /// message, then the Candidates (`ridx unmac`, the study's results).
+    pub const REPORT_ORDER: [Profile; 6] = [
+        Profile::Mac,
+        Profile::RemoteId,
+        Profile::RemoteIdAccuracy,
+        Profile::Candidate1,
+        Profile::Candidate2,
+        Profile::Candidate3,
+    ];
+
     /// Stable name, for reports and the command line.
     pub const fn as_str(self) -> &'static str {
         match self {
