@@ -432,12 +432,16 @@ fn decode_slots(
     // Fixed-size copies rather than `copy_from_slice` of the used slots: the
     // firmware image (opt-level s) keeps that function's length-mismatch
     // panic out of line, and this links no panic at all. A full pack is one
-    // 225-byte copy; a shorter one, slot by slot.
+    // 225-byte copy; a shorter one, slot by slot, indexed (a `zip` of the
+    // two slices compiles at opt-level s to a loop calling `memmove`, which
+    // links compiler-builtins' 1.5 KiB `memmove` into the image).
     if let Ok(all) = <&[Bytes; MAX_MESSAGES]>::try_from(whole) {
         *slots = *all;
     } else {
-        for (slot, message) in slots.iter_mut().zip(whole) {
-            *slot = *message;
+        for (i, slot) in slots.iter_mut().enumerate() {
+            if let Some(message) = whole.get(i) {
+                *slot = *message;
+            }
         }
     }
     Ok(header)
