@@ -395,23 +395,31 @@ pub enum Payload {
 /// ```
 ///
 /// A single message is decoded in line (the work of [`Message::decode`] and
-/// a length check); a pack, or nothing, goes out of line, so the single
-/// message path does not carry the pack decoder with it.
+/// a length check); a pack, or any other length, goes out of line, so the
+/// single message path does not carry the pack decoder with it. Each arm
+/// builds its `Payload::Message` in place: wrapping the result of
+/// [`Message::decode`] instead made the compiler move the 25 bytes through
+/// six general registers rather than two 16-byte copies (53 against 30
+/// instructions per Location).
 #[inline]
 pub fn decode(bytes: &[u8]) -> Result<Payload, DecodeError> {
-    match bytes {
-        [byte0, ..] if byte0 >> 4 != crate::pack::MESSAGE_TYPE => Message::decode_slice(bytes).map(Payload::Message),
-        _ => decode_pack_or_nothing(bytes),
+    match <&Bytes>::try_from(bytes) {
+        Ok(array) if array[0] >> 4 != crate::pack::MESSAGE_TYPE => {
+            by_kind!(array, |kind| Payload::Message(Message::from_checked(kind, array)))
+        }
+        _ => decode_pack_or_other_length(bytes),
     }
 }
 
-/// [`decode`] of a pack (type 0xF) or of no bytes at all.
+/// [`decode`] of a pack (type 0xF), or of a message that is not 25 bytes.
 #[inline(never)]
-fn decode_pack_or_nothing(bytes: &[u8]) -> Result<Payload, DecodeError> {
-    if bytes.is_empty() {
-        return Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: 0 });
+fn decode_pack_or_other_length(bytes: &[u8]) -> Result<Payload, DecodeError> {
+    match bytes.first() {
+        Some(byte0) if byte0 >> 4 == crate::pack::MESSAGE_TYPE => {
+            MessagePack::decode(bytes, PackMode::Lenient).map(Payload::Pack)
+        }
+        _ => Err(DecodeError::Length { expected: crate::MESSAGE_SIZE, actual: bytes.len() }),
     }
-    MessagePack::decode(bytes, PackMode::Lenient).map(Payload::Pack)
 }
 
 #[cfg(test)]
