@@ -273,3 +273,44 @@ fn analytic_rate_for_straight_tracks() {
         assert!((o / e - 1.0).abs() < tolerance, "observed {o} expected {e} ({observed:?} vs {expected:?})");
     }
 }
+
+/// The counts of small seeded runs, pinned as the code of main 9a754f5
+/// computed them (before the speed work of issue 11's follow-up): any
+/// change to the pipeline's speed must leave every count bit for bit.
+#[test]
+fn counts_are_pinned() {
+    let runs = [
+        config(&[1.0, 20.0, 100.0], 3000),
+        StudyConfig { takeoff: Takeoff::Window(600.0), seed: 7, ..config(&[20.0], 4000) },
+        StudyConfig { error: ErrorModel::Broadcast, intervals_s: vec![5.0, 0.5, 0.001], ..config(&[50.0], 2000) },
+        StudyConfig { quantise: false, ..config(&[100.0], 2000) },
+    ];
+    let pinned: [&[&[[u64; 6]; 3]]; 4] = [
+        &[
+            &[[21, 719, 262, 245, 224, 92], [21, 525, 87, 70, 50, 41], [21, 506, 74, 62, 43, 38]],
+            &[[468, 15875, 5974, 5573, 5071, 2205], [468, 11634, 2068, 1704, 1236, 875], [468, 11263, 1703, 1335, 899, 813]],
+            &[
+                [2421, 84412, 31953, 29862, 27331, 11859],
+                [2421, 61603, 11176, 9169, 6706, 4721],
+                [2421, 59615, 9395, 7360, 4838, 4404],
+            ],
+        ],
+        &[&[[150, 5871, 2108, 1952, 1766, 790], [150, 4403, 761, 610, 429, 309], [150, 4269, 640, 501, 314, 275]]],
+        &[&[
+            [798, 62107, 46693, 44564, 43611, 16706],
+            [798, 22820, 9509, 7648, 6845, 4034],
+            [798, 18858, 5769, 3945, 3140, 3134],
+        ]],
+        &[&[
+            [1641, 56455, 21313, 19877, 18207, 7905],
+            [1641, 41320, 7542, 6152, 4498, 3162],
+            [1641, 39986, 6344, 4957, 3238, 2944],
+        ]],
+    ];
+    for (c, want) in runs.iter().zip(pinned) {
+        let counts = run(c, Shard::WHOLE, &|_| {}).unwrap();
+        let got: Vec<&[[u64; 6]]> = counts.densities.iter().map(|d| &d.events[..]).collect();
+        let want: Vec<&[[u64; 6]]> = want.iter().map(|w| &w[..]).collect();
+        assert_eq!(got, want, "{c:?}");
+    }
+}
