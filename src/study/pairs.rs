@@ -11,8 +11,12 @@
 //! distance at the CPA is within the sum of the two aircraft's **reaches**
 //! `h = max over profiles of (A/2 + L) + Δt_max·max(V, |v̂|)`, which bound every
 //! radius of every profile at every requested Δt from above (with slack for
-//! rounding). It runs over structure-of-arrays columns in a loop without
-//! branches that the compiler vectorises, then evaluates only the kept pairs.
+//! rounding). It runs over structure-of-arrays f32 columns (four lanes
+//! under SSE2, with a rounding slack proven conservative at
+//! [`Fleet::prefilter_row`]) in a loop without branches that the compiler
+//! vectorises; the kept pairs of a row are gathered into a list and
+//! evaluated exactly in f64, Candidate 3's closed form only for the
+//! (pair, Δt) where neither bound decides it ([`Fleet::count_events`]).
 //! [`Fleet::for_each_event_exhaustive`] evaluates every pair; tests hold both
 //! equal.
 
@@ -48,6 +52,80 @@ const REACH_RELATIVE_SLACK: f64 = 1e-9;
 /// Absolute slack of a reach (m).
 const REACH_ABSOLUTE_SLACK: f64 = 1e-3;
 
+/// `u = 2⁻²⁴`, the unit roundoff of f32.
+const F32_UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
+/// The f32 pre-filter's absolute slack in units of `u·(X + K)`: the bound
+/// derived at [`Fleet::prefilter_row`] is below 40 per aircraft pair, i.e.
+/// 20 per aircraft; 64 per aircraft is three times that.
+const PREFILTER_F32_SLACK_ULPS: f64 = 64.0;
+/// The f32 pre-filter's relative slack on the reach: covers the rounding of
+/// the reach to f32, its sum and the squares (below `6u ≈ 3.6·10⁻⁷`).
+const PREFILTER_F32_RELATIVE_SLACK: f64 = 1e-6;
+
+/// `SPREAD[b]` has byte `l` equal to bit `l` of `b`: eight verdict bits
+/// become eight byte counters, added with one instruction.
+const SPREAD: [u64; 256] = {
+    let mut t = [0u64; 256];
+    let mut b = 0;
+    while b < 256 {
+        let mut l = 0;
+        while l < 8 {
+            t[b] |= (((b >> l) & 1) as u64) << (8 * l);
+            l += 1;
+        }
+        b += 1;
+    }
+    t
+};
+
+/// Per-bit event counters of [`Fleet::count_events`]: byte counters, emptied
+/// into `u64`s before any byte can overflow.
+struct Tally<'a> {
+    bytes: [u64; 8],
+    /// Additions since the last flush (at most 255).
+    pending: u32,
+    /// Bytes of the verdict word in use (`⌈6·intervals/8⌉`).
+    words: usize,
+    out: &'a mut [u64; 64],
+}
+
+impl Tally<'_> {
+    #[inline]
+    fn add(&mut self, v: u64) {
+        for (c, acc) in self.bytes.iter_mut().enumerate().take(self.words) {
+            *acc += SPREAD[((v >> (8 * c)) & 0xFF) as usize];
+        }
+        self.pending += 1;
+        if self.pending == 255 {
+            self.flush();
+        }
+    }
+
+    fn flush(&mut self) {
+        for (c, acc) in self.bytes.iter_mut().enumerate().take(self.words) {
+            for l in 0..8 {
+                self.out[8 * c + l] += (*acc >> (8 * l)) & 0xFF;
+            }
+            *acc = 0;
+        }
+        self.pending = 0;
+    }
+}
+
+/// A kept pair whose Candidate 3 verdict needs the closed form at the
+/// intervals of `need` (bit `k`): its relative geometry.
+#[derive(Debug, Clone, Copy, Default)]
+struct PendingC3 {
+    survivor: u32,
+    need: u32,
+    p: [f64; 2],
+    v: [f64; 2],
+    vhat: [f64; 2],
+    len: f64,
+    a_term: f64,
+    d_min: f64,
+}
+
 /// One resolved aircraft term set per profile.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Terms {
@@ -68,6 +146,21 @@ pub struct Fleet {
     t_start: Vec<f64>,
     t_end: Vec<f64>,
     reach: Vec<f64>,
+    // The same columns in f32 for the pre-filter (four lanes under SSE2),
+    // the reach widened by the rounding bound of [`Fleet::prefilter_row`].
+    x0_f32: Vec<f32>,
+    y0_f32: Vec<f32>,
+    vx_f32: Vec<f32>,
+    vy_f32: Vec<f32>,
+    t_start_f32: Vec<f32>,
+    t_end_f32: Vec<f32>,
+    reach_f32: Vec<f32>,
+    /// The kept `j` of the current row.
+    survivors: Vec<u32>,
+    /// The current row's pairs that need Candidate 3's closed form.
+    pending: Vec<PendingC3>,
+    /// The current row's verdicts, one per survivor.
+    verdicts: Vec<u64>,
     // Exact evaluation: the track as the evaluator's `Track` has it.
     start: Vec<[f64; 2]>,
     terms: Vec<[Terms; 6]>,
@@ -165,7 +258,42 @@ impl Fleet {
             self.c3_speed.push(c3_speed);
         }
         self.flags.resize(flights.len(), 0);
+        self.build_f32_columns();
         Ok(())
+    }
+
+    /// The f32 pre-filter columns, each reach widened by
+    /// `δ = 64·u·(X + K)` and then by the factor `1 + 10⁻⁶` (see
+    /// [`Fleet::prefilter_row`] for why that bounds every rounding).
+    fn build_f32_columns(&mut self) {
+        let n = self.len();
+        // X: largest |coordinate| at t = 0; K: largest (|v_x| + |v_y|)·|t|
+        // over an aircraft's own times.
+        let mut x_max = 0.0f64;
+        let mut k_max = 0.0f64;
+        for i in 0..n {
+            x_max = x_max.max(libm::fabs(self.x0[i])).max(libm::fabs(self.y0[i]));
+            let t = libm::fabs(self.t_start[i]).max(libm::fabs(self.t_end[i]));
+            k_max = k_max.max((libm::fabs(self.vx[i]) + libm::fabs(self.vy[i])) * t);
+        }
+        let delta = PREFILTER_F32_SLACK_ULPS * F32_UNIT_ROUNDOFF * (x_max + k_max) + REACH_ABSOLUTE_SLACK;
+        let f32_of = |v: &[f64], out: &mut Vec<f32>| {
+            out.clear();
+            out.extend(v.iter().map(|&x| x as f32));
+        };
+        f32_of(&self.x0, &mut self.x0_f32);
+        f32_of(&self.y0, &mut self.y0_f32);
+        f32_of(&self.vx, &mut self.vx_f32);
+        f32_of(&self.vy, &mut self.vy_f32);
+        f32_of(&self.t_start, &mut self.t_start_f32);
+        f32_of(&self.t_end, &mut self.t_end_f32);
+        self.reach_f32.clear();
+        // A reach that is NaN or too large for f32 becomes +∞ (or NaN): `≤`
+        // with NaN rejects, so a NaN reach is made +∞ to keep the pair.
+        self.reach_f32.extend(self.reach.iter().map(|&h| {
+            let widened = ((h + delta) * (1.0 + PREFILTER_F32_RELATIVE_SLACK)) as f32;
+            if widened.is_nan() { f32::INFINITY } else { widened }
+        }));
     }
 
     fn clear(&mut self) {
@@ -173,6 +301,17 @@ impl Fleet {
             v.clear();
         }
         self.reach.clear();
+        for v in [
+            &mut self.x0_f32,
+            &mut self.y0_f32,
+            &mut self.vx_f32,
+            &mut self.vy_f32,
+            &mut self.t_start_f32,
+            &mut self.t_end_f32,
+            &mut self.reach_f32,
+        ] {
+            v.clear();
+        }
         self.start.clear();
         self.terms.clear();
         self.c3_velocity.clear();
@@ -287,22 +426,196 @@ impl Fleet {
         }
     }
 
+    /// Adds one to `counts[b]` for every set verdict bit `b` of every pair:
+    /// the sweep's pipeline. Row by row, the pre-filter flags the kept
+    /// pairs, they are gathered into a list, and only those are evaluated
+    /// exactly ([`Fleet::evaluate`]); the verdicts are counted eight bits
+    /// at a time.
+    pub fn count_events(&mut self, counts: &mut [u64; 64]) {
+        let n = self.len();
+        let mut flags = core::mem::take(&mut self.flags);
+        let mut survivors = core::mem::take(&mut self.survivors);
+        let mut pending = core::mem::take(&mut self.pending);
+        let mut verdicts = core::mem::take(&mut self.verdicts);
+        flags.resize(n, 0);
+        let mut tally = Tally {
+            bytes: [0; 8],
+            pending: 0,
+            words: (self.intervals.len() * PROFILES.len()).div_ceil(8),
+            out: counts,
+        };
+        for i in 0..n {
+            let row = &mut flags[i + 1..];
+            self.prefilter_row(i, row);
+            survivors.clear();
+            // Eight flags at a time: a row is mostly rejections.
+            let mut chunks = row.chunks_exact(8);
+            let mut base = i + 1;
+            for chunk in &mut chunks {
+                let word = u64::from_le_bytes([
+                    chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7],
+                ]);
+                let mut bits = word;
+                while bits != 0 {
+                    survivors.push((base + (bits.trailing_zeros() / 8) as usize) as u32);
+                    bits &= bits - 1;
+                }
+                base += 8;
+            }
+            for (o, &keep) in chunks.remainder().iter().enumerate() {
+                if keep != 0 {
+                    survivors.push((base + o) as u32);
+                }
+            }
+            self.evaluate_row(i, &survivors, &mut pending, &mut verdicts);
+            for &v in &verdicts {
+                tally.add(v);
+            }
+        }
+        tally.flush();
+        self.flags = flags;
+        self.survivors = survivors;
+        self.pending = pending;
+        self.verdicts = verdicts;
+    }
+
+    /// [`Fleet::evaluate`] of `(i, j)` for every `j` of `survivors`, into
+    /// `verdicts`, with the same operations in the same order (so the same
+    /// bits), reordered for speed: one pass without branches computes each
+    /// pair's CPA, the constant-radius verdicts and which intervals still
+    /// need Candidate 3's closed form; a second pass evaluates the closed
+    /// form only for those (pair, Δt).
+    fn evaluate_row(&self, i: usize, survivors: &[u32], pending: &mut Vec<PendingC3>, verdicts: &mut Vec<u64>) {
+        verdicts.clear();
+        pending.clear();
+        pending.resize(survivors.len(), PendingC3::default());
+        let mut n_pending = 0;
+        let intervals = &self.intervals[..];
+        let ti = &self.terms[i];
+        let (tsi, tei, si) = (self.t_start[i], self.t_end[i], self.start[i]);
+        let vi = [self.vx[i], self.vy[i]];
+        let vi_hat = self.c3_velocity[i];
+        for (s, &j) in survivors.iter().enumerate() {
+            let j = j as usize;
+            let t0 = tsi.max(self.t_start[j]);
+            let t1 = tei.min(self.t_end[j]);
+            // Never airborne together (or a NaN time): no verdict.
+            let together = t0 <= t1;
+            let (sj, vj) = (self.start[j], [self.vx[j], self.vy[j]]);
+            let (di, dj) = (t0 - tsi, t0 - self.t_start[j]);
+            let pa = [si[0] + vi[0] * di, si[1] + vi[1] * di];
+            let pb = [sj[0] + vj[0] * dj, sj[1] + vj[1] * dj];
+            let p = [pb[0] - pa[0], pb[1] - pa[1]];
+            let v = [vj[0] - vi[0], vj[1] - vi[1]];
+            let w2 = v[0] * v[0] + v[1] * v[1];
+            let len = t1 - t0;
+            let tau = if w2 > 0.0 { -(p[0] * v[0] + p[1] * v[1]) / w2 } else { 0.0 };
+            // `tau.clamp(0.0, len)` without its assertion (len < 0 is masked below).
+            let tc = if tau < 0.0 { 0.0 } else { tau };
+            let tc = if tc > len { len } else { tc };
+            let (x, y) = (p[0] + v[0] * tc, p[1] + v[1] * tc);
+            // IEEE square root, as libm's.
+            let d_min = f64::sqrt(x * x + y * y);
+
+            let tj = &self.terms[j];
+            let mut out = 0u64;
+            let mac = d_min < (ti[0].airframe + tj[0].airframe) * 0.5 + (ti[0].localization + tj[0].localization) + 0.0;
+            out |= u64::from(mac) * self.every_interval;
+            for pi in 1..C3 {
+                let (a, b) = (&ti[pi], &tj[pi]);
+                let airframe = (a.airframe + b.airframe) * 0.5;
+                let localization = a.localization + b.localization;
+                let speed_sum = a.speed + b.speed;
+                for (k, &dt) in intervals.iter().enumerate() {
+                    out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, pi);
+                }
+            }
+            let (a, b) = (&ti[C3], &tj[C3]);
+            let airframe = (a.airframe + b.airframe) * 0.5;
+            let localization = a.localization + b.localization;
+            let vj_hat = self.c3_velocity[j];
+            let mut need = 0u32;
+            let mut vhat = [0.0; 2];
+            let a_term = airframe + localization;
+            if vi_hat[0].is_nan() || vj_hat[0].is_nan() {
+                let speed_sum = a.speed + b.speed;
+                for (k, &dt) in intervals.iter().enumerate() {
+                    out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, C3);
+                }
+            } else {
+                let inside = d_min < a_term;
+                out |= u64::from(inside) * (self.every_interval << C3);
+                vhat = [vj_hat[0] - vi_hat[0], vj_hat[1] - vi_hat[1]];
+                let closing_max = f64::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1]) * (1.0 + 1e-9) + 1e-9;
+                for (k, &dt) in intervals.iter().enumerate() {
+                    need |= u32::from(!inside & (d_min - a_term < dt * closing_max)) << k;
+                }
+            }
+            let mask = if together { u64::MAX } else { 0 };
+            verdicts.push(out & mask);
+            let need = if together { need } else { 0 };
+            pending[n_pending] = PendingC3 { survivor: s as u32, need, p, v, vhat, len, a_term, d_min };
+            n_pending += usize::from(need != 0);
+        }
+        for c in &pending[..n_pending] {
+            let mut need = c.need;
+            while need != 0 {
+                let k = need.trailing_zeros() as usize;
+                if candidate3_min_margin(c.p, c.v, c.vhat, c.len, intervals[k], c.a_term, c.d_min) < 0.0 {
+                    verdicts[c.survivor as usize] |= verdict_bit(k, C3);
+                }
+                need &= need - 1;
+            }
+        }
+    }
+
     /// `flags[o] = 1` when pair `(i, i + 1 + o)` may come within the sum of
-    /// the reaches while both are airborne. No branches: vectorised.
+    /// the reaches while both are airborne (0 or 1, nothing else). No
+    /// branches: vectorised, four lanes of f32.
+    ///
+    /// **Why f32 loses no pair.** Let `D` be the exact minimum distance over
+    /// the common interval computed from the f64 columns (which the f64
+    /// reach already covers, with its own slack, against the exact
+    /// evaluation), `u = 2⁻²⁴`, `X` the largest |coordinate| at t = 0 and
+    /// `K` the largest `(|v_x| + |v_y|)·|t|` of an aircraft over its own
+    /// times, both over the fleet. Then, with the f32 inputs rounded
+    /// (relative error `u` each) and `p̃, w̃` the computed differences:
+    /// 1. `|p̃ − p| ≤ 5uX` and `|w̃·t − w·t| ≤ 5uK` per component for `t` in
+    ///    the common interval, so the distance on the rounded inputs
+    ///    differs from the exact one by at most `√2·(5uX + 5uK)` at every
+    ///    instant;
+    /// 2. the computed `t* = −(p̃·w̃)/|w̃|²` is off the exact minimiser of
+    ///    the rounded problem by `|Δt| ≤ 6u·|p̃|/|w̃|` (dot product and
+    ///    square: γ₂ each, the division: u), and the distance moves at most
+    ///    `|w̃|·|Δt| ≤ 6u·|p̃| ≤ 17uX` (clamping is 1-Lipschitz);
+    /// 3. the interval's ends are rounded by `u·t`: the clamped instant
+    ///    moves by at most that, the distance by `|w̃|·u·t ≤ 3uK`;
+    /// 4. `q = p̃ + w̃·t` is computed with error `u·(|w̃·t| + |q|)` per
+    ///    component: at most `√2·(4uX + 6uK)`.
+    ///
+    /// Sum: the computed distance is at most `D + 37uX + 26uK`, below
+    /// `D + 2δ` with the per-aircraft `δ = 64u·(X + K)` (plus 1 mm for
+    /// underflow of tiny products); the squares and the reach's own
+    /// rounding stay within the factor `1 + 10⁻⁶ > (1 + u)⁶`. So every
+    /// pair with `D ≤ reach_i + reach_j` is kept. With `w̃ = 0` the quotient
+    /// is NaN or ±∞ and clamps to an end of the interval, where the
+    /// distance is the constant one. The test
+    /// `f32_prefilter_keeps_every_pair_at_the_reach` places pairs exactly at
+    /// the reach with the largest magnitudes the sweep allows.
     #[inline(never)]
     fn prefilter_row(&self, i: usize, flags: &mut [u8]) {
         let lo = i + 1;
         let n = lo + flags.len();
-        let (xi, yi, vxi, vyi) = (self.x0[i], self.y0[i], self.vx[i], self.vy[i]);
-        let (tsi, tei, hi) = (self.t_start[i], self.t_end[i], self.reach[i]);
-        let cols = self.x0[lo..n]
+        let (xi, yi, vxi, vyi) = (self.x0_f32[i], self.y0_f32[i], self.vx_f32[i], self.vy_f32[i]);
+        let (tsi, tei, hi) = (self.t_start_f32[i], self.t_end_f32[i], self.reach_f32[i]);
+        let cols = self.x0_f32[lo..n]
             .iter()
-            .zip(&self.y0[lo..n])
-            .zip(&self.vx[lo..n])
-            .zip(&self.vy[lo..n])
-            .zip(&self.t_start[lo..n])
-            .zip(&self.t_end[lo..n])
-            .zip(&self.reach[lo..n]);
+            .zip(&self.y0_f32[lo..n])
+            .zip(&self.vx_f32[lo..n])
+            .zip(&self.vy_f32[lo..n])
+            .zip(&self.t_start_f32[lo..n])
+            .zip(&self.t_end_f32[lo..n])
+            .zip(&self.reach_f32[lo..n]);
         for (flag, ((((((&x, &y), &vx), &vy), &tsj), &tej), &hj)) in flags.iter_mut().zip(cols) {
             let px = x - xi;
             let py = y - yi;
@@ -410,6 +723,61 @@ mod tests {
     use crate::evaluation::encounter::{self, Track};
     use crate::evaluation::{Source, pair_radius};
     use proptest::prelude::*;
+
+    /// Pairs placed at exactly the sum of their reaches (in f64), with the
+    /// largest magnitudes the sweep allows (a day's take-off window, so
+    /// positions at t = 0 of 10⁶ m and more, speeds from 1 to 100 m/s):
+    /// the f32 pre-filter keeps every one.
+    #[test]
+    fn f32_prefilter_keeps_every_pair_at_the_reach() {
+        use crate::study::model::{FleetModel, Takeoff, batch_flights};
+        use crate::study::wire::{ErrorModel, exact};
+        let mut kept = 0;
+        for (seed, window) in [(1, 0.0), (2, 600.0), (3, 86_400.0)] {
+            let model = FleetModel { takeoff: Takeoff::Window(window), ..FleetModel::default() };
+            let mut flights = Vec::new();
+            batch_flights(seed, 2000, 0, &model, &mut flights);
+            for (m, f) in flights.iter_mut().enumerate() {
+                // Some very fast and very slow aircraft.
+                let scale = [1.0, 0.05, 4.0][m % 3];
+                f.velocity = [f.velocity[0] * scale, f.velocity[1] * scale];
+            }
+            let states: Vec<_> = flights.iter().map(|f| exact(f, ErrorModel::Realised, 1.9)).collect();
+            let mut fleet = Fleet::default();
+            fleet.build(&flights, &states, &[1.0, 0.1], &Parameters::default()).unwrap();
+            for m in (0..flights.len()).step_by(2) {
+                let (i, j) = (m, m + 1);
+                // The exact CPA in f64 (the f64 pre-filter's formula).
+                let p = [fleet.x0[j] - fleet.x0[i], fleet.y0[j] - fleet.y0[i]];
+                let w = [fleet.vx[j] - fleet.vx[i], fleet.vy[j] - fleet.vy[i]];
+                let t0 = fleet.t_start[i].max(fleet.t_start[j]);
+                let t1 = fleet.t_end[i].min(fleet.t_end[j]);
+                if t0 > t1 {
+                    // Make them share time: j takes off with i.
+                    fleet.t_start[j] = fleet.t_start[i];
+                    fleet.t_end[j] = fleet.t_end[i];
+                }
+                let (t0, t1) = (fleet.t_start[i].max(fleet.t_start[j]), fleet.t_end[i].min(fleet.t_end[j]));
+                let w2 = w[0] * w[0] + w[1] * w[1];
+                let t = if w2 > 0.0 { (-(p[0] * w[0] + p[1] * w[1]) / w2).clamp(t0, t1) } else { t0 };
+                let q = [p[0] + w[0] * t, p[1] + w[1] * t];
+                let d = libm::hypot(q[0], q[1]).max(1e-300);
+                // Move j so that the distance at that instant is the reach sum.
+                let h = fleet.reach[i] + fleet.reach[j];
+                let shift = (h - d) / d;
+                fleet.x0[j] += q[0] * shift;
+                fleet.y0[j] += q[1] * shift;
+            }
+            fleet.build_f32_columns();
+            let mut flags = vec![0u8; flights.len()];
+            for m in (0..flights.len()).step_by(2) {
+                fleet.prefilter_row(m, &mut flags[m + 1..]);
+                assert_eq!(flags[m + 1], 1, "window {window}, pair {m}: rejected at the reach");
+                kept += 1;
+            }
+        }
+        assert_eq!(kept, 3000);
+    }
 
     #[test]
     fn cubic_roots() {

@@ -326,15 +326,14 @@ fn batch_counts_in(
     counts.flight_ns = scratch.flights.iter().map(|f| u128::from(duration_ns(f.duration_s))).sum();
     // One counter per verdict bit; each set bit of a pair adds one.
     let mut flat = [0u64; 64];
-    let mut tally = |_: usize, _: usize, mut v: u64| {
-        while v != 0 {
-            flat[v.trailing_zeros() as usize] += 1;
-            v &= v - 1;
-        }
-    };
     match pairs {
-        Pairs::Prefiltered => scratch.fleet.for_each_event(&mut tally),
-        Pairs::Exhaustive => scratch.fleet.for_each_event_exhaustive(&mut tally),
+        Pairs::Prefiltered => scratch.fleet.count_events(&mut flat),
+        Pairs::Exhaustive => scratch.fleet.for_each_event_exhaustive(|_, _, mut v| {
+            while v != 0 {
+                flat[v.trailing_zeros() as usize] += 1;
+                v &= v - 1;
+            }
+        }),
     }
     for (k, row) in counts.events.iter_mut().enumerate() {
         for (p, e) in row.iter_mut().enumerate() {
