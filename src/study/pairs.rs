@@ -112,8 +112,9 @@ impl Tally<'_> {
     }
 }
 
-/// A kept pair whose Candidate 3 verdict needs the closed form at the
-/// intervals of `need` (bit `k`): its relative geometry.
+/// A kept pair's relative geometry; `need` (bit `k`): the intervals where
+/// its Candidate 3 verdict needs the closed form. `survivor` is the pair's
+/// `j` in pass 1, its index among the row's survivors after pass 2.
 #[derive(Debug, Clone, Copy, Default)]
 struct PendingC3 {
     survivor: u32,
@@ -121,6 +122,7 @@ struct PendingC3 {
     p: [f64; 2],
     v: [f64; 2],
     vhat: [f64; 2],
+    closing_max: f64,
     len: f64,
     a_term: f64,
     d_min: f64,
@@ -488,19 +490,18 @@ impl Fleet {
     fn evaluate_row(&self, i: usize, survivors: &[u32], pending: &mut Vec<PendingC3>, verdicts: &mut Vec<u64>) {
         verdicts.clear();
         pending.clear();
-        pending.resize(survivors.len(), PendingC3::default());
-        let mut n_pending = 0;
         let intervals = &self.intervals[..];
         let ti = &self.terms[i];
         let (tsi, tei, si) = (self.t_start[i], self.t_end[i], self.start[i]);
         let vi = [self.vx[i], self.vy[i]];
         let vi_hat = self.c3_velocity[i];
-        for (s, &j) in survivors.iter().enumerate() {
+        // Pass 1, short bodies so that the out-of-order core overlaps the
+        // division and square roots of several pairs: the CPA of each pair
+        // (NaN when never airborne together) and Candidate 3's closing bound.
+        pending.extend(survivors.iter().map(|&j| {
             let j = j as usize;
             let t0 = tsi.max(self.t_start[j]);
             let t1 = tei.min(self.t_end[j]);
-            // Never airborne together (or a NaN time): no verdict.
-            let together = t0 <= t1;
             let (sj, vj) = (self.start[j], [self.vx[j], self.vy[j]]);
             let (di, dj) = (t0 - tsi, t0 - self.t_start[j]);
             let pa = [si[0] + vi[0] * di, si[1] + vi[1] * di];
@@ -514,9 +515,22 @@ impl Fleet {
             let tc = if tau < 0.0 { 0.0 } else { tau };
             let tc = if tc > len { len } else { tc };
             let (x, y) = (p[0] + v[0] * tc, p[1] + v[1] * tc);
-            // IEEE square root, as libm's.
-            let d_min = f64::sqrt(x * x + y * y);
-
+            // IEEE square root, as libm's. Never airborne together (or a
+            // NaN time): NaN, which no comparison below accepts.
+            let d_min = if t0 <= t1 { f64::sqrt(x * x + y * y) } else { f64::NAN };
+            PendingC3 { survivor: j as u32, need: 0, p, v, vhat: [0.0; 2], closing_max: 0.0, len, a_term: 0.0, d_min }
+        }));
+        if !vi_hat[0].is_nan() {
+            for c in pending.iter_mut() {
+                let vj_hat = self.c3_velocity[c.survivor as usize];
+                c.vhat = [vj_hat[0] - vi_hat[0], vj_hat[1] - vi_hat[1]];
+                c.closing_max = f64::sqrt(c.vhat[0] * c.vhat[0] + c.vhat[1] * c.vhat[1]) * (1.0 + 1e-9) + 1e-9;
+            }
+        }
+        // Pass 2: every verdict but Candidate 3's closed form.
+        for (s, c) in pending.iter_mut().enumerate() {
+            let j = c.survivor as usize;
+            let d_min = c.d_min;
             let tj = &self.terms[j];
             let mut out = 0u64;
             let mac = d_min < (ti[0].airframe + tj[0].airframe) * 0.5 + (ti[0].localization + tj[0].localization) + 0.0;
@@ -533,31 +547,28 @@ impl Fleet {
             let (a, b) = (&ti[C3], &tj[C3]);
             let airframe = (a.airframe + b.airframe) * 0.5;
             let localization = a.localization + b.localization;
-            let vj_hat = self.c3_velocity[j];
             let mut need = 0u32;
-            let mut vhat = [0.0; 2];
-            let a_term = airframe + localization;
-            if vi_hat[0].is_nan() || vj_hat[0].is_nan() {
+            if vi_hat[0].is_nan() || self.c3_velocity[j][0].is_nan() {
+                // Direction unknown: Candidate 2's radius.
                 let speed_sum = a.speed + b.speed;
                 for (k, &dt) in intervals.iter().enumerate() {
                     out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, C3);
                 }
             } else {
+                let a_term = airframe + localization;
+                c.a_term = a_term;
                 let inside = d_min < a_term;
                 out |= u64::from(inside) * (self.every_interval << C3);
-                vhat = [vj_hat[0] - vi_hat[0], vj_hat[1] - vi_hat[1]];
-                let closing_max = f64::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1]) * (1.0 + 1e-9) + 1e-9;
                 for (k, &dt) in intervals.iter().enumerate() {
-                    need |= u32::from(!inside & (d_min - a_term < dt * closing_max)) << k;
+                    need |= u32::from(!inside & (d_min - a_term < dt * c.closing_max)) << k;
                 }
             }
-            let mask = if together { u64::MAX } else { 0 };
-            verdicts.push(out & mask);
-            let need = if together { need } else { 0 };
-            pending[n_pending] = PendingC3 { survivor: s as u32, need, p, v, vhat, len, a_term, d_min };
-            n_pending += usize::from(need != 0);
+            c.need = need;
+            c.survivor = s as u32;
+            verdicts.push(out);
         }
-        for c in &pending[..n_pending] {
+        // Pass 3: the closed form where neither bound decides.
+        for c in pending.iter().filter(|c| c.need != 0) {
             let mut need = c.need;
             while need != 0 {
                 let k = need.trailing_zeros() as usize;
