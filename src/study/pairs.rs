@@ -232,8 +232,8 @@ impl Fleet {
             let mut velocity = [f64::NAN; 2];
             let mut base = 0.0f64;
             let mut speed = 0.0f64;
-            for (p, profile) in PROFILES.iter().enumerate() {
-                let t = AircraftTerms::resolve(*profile, &s, params);
+            let resolved = resolve_every_profile(&s, params);
+            for (p, t) in resolved.iter().enumerate() {
                 terms[p] = Terms { airframe: t.airframe_m, localization: t.localization_m, speed: t.speed_mps };
                 base = base.max(t.airframe_m * 0.5 + t.localization_m);
                 speed = speed.max(t.speed_mps);
@@ -649,6 +649,21 @@ impl Fleet {
     }
 }
 
+/// [`AircraftTerms::resolve`] of each of [`PROFILES`], in that order, by
+/// `resolve_inline` with each profile a constant: the same function, so the
+/// same values, with every other profile's branches folded away.
+#[inline(always)]
+fn resolve_every_profile(s: &AircraftState, params: &Parameters) -> [AircraftTerms; 6] {
+    [
+        AircraftTerms::resolve_inline(Profile::Mac, s, params),
+        AircraftTerms::resolve_inline(Profile::RemoteId, s, params),
+        AircraftTerms::resolve_inline(Profile::RemoteIdAccuracy, s, params),
+        AircraftTerms::resolve_inline(Profile::Candidate1, s, params),
+        AircraftTerms::resolve_inline(Profile::Candidate2, s, params),
+        AircraftTerms::resolve_inline(Profile::Candidate3, s, params),
+    ]
+}
+
 /// The smallest margin `d(t) − a − Δt·max(0, s(t))` over the common interval,
 /// with the receiver's closing speed `s = −(q·Δv̂)/|q|` from the **decoded**
 /// relative velocity `Δv̂` while `q(t) = p + v·t` follows the true one.
@@ -788,6 +803,29 @@ mod tests {
             }
         }
         assert_eq!(kept, 3000);
+    }
+
+    /// `resolve_every_profile` is `AircraftTerms::resolve` of each of
+    /// [`PROFILES`], in that order, on the states the sweep produces.
+    #[test]
+    fn resolve_every_profile_follows_profiles() {
+        use crate::study::model::{FleetModel, Takeoff, batch_flights};
+        use crate::study::wire::{ErrorModel, aircraft_state};
+        let model = FleetModel { takeoff: Takeoff::Window(600.0), ..FleetModel::default() };
+        let mut flights = Vec::new();
+        batch_flights(7, 300, 3, &model, &mut flights);
+        let params = Parameters::default();
+        for error in [ErrorModel::Realised, ErrorModel::Broadcast] {
+            for quantise in [true, false] {
+                for f in &flights {
+                    let s = aircraft_state(f, error, 1.9, 0.1, quantise).unwrap();
+                    let every = resolve_every_profile(&s, &params);
+                    for (p, profile) in PROFILES.iter().enumerate() {
+                        assert_eq!(every[p], AircraftTerms::resolve(*profile, &s, &params), "{profile:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
