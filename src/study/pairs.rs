@@ -25,15 +25,9 @@ use crate::evaluation::{AircraftState, AircraftTerms, Parameters, Profile};
 
 use super::model::Flight;
 
-/// The study's profiles, in the order of the results.
-pub const PROFILES: [Profile; 6] = [
-    Profile::Mac,
-    Profile::RemoteId,
-    Profile::RemoteIdAccuracy,
-    Profile::Candidate1,
-    Profile::Candidate2,
-    Profile::Candidate3,
-];
+/// The study's profiles, in the order of the results: the order every
+/// report uses.
+pub const PROFILES: [Profile; 6] = Profile::REPORT_ORDER;
 /// Index of Candidate 3 in [`PROFILES`].
 const C3: usize = 5;
 /// Most intervals one evaluation handles: a pair's verdicts are one `u64`
