@@ -13,7 +13,7 @@
 //! radius of every profile at every requested Δt from above (with slack for
 //! rounding). It runs over structure-of-arrays f32 columns (four lanes
 //! under SSE2, with a rounding slack proven conservative at
-//! [`Fleet::prefilter_row`]) in a loop without branches that the compiler
+//! `Fleet::prefilter_row`) in a loop without branches that the compiler
 //! vectorises; the kept pairs of a row are gathered into a list and
 //! evaluated exactly in f64, Candidate 3's closed form only for the
 //! (pair, Δt) where neither bound decides it ([`Fleet::count_events`]).
