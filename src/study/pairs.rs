@@ -46,6 +46,13 @@ const REACH_RELATIVE_SLACK: f64 = 1e-9;
 /// Absolute slack of a reach (m).
 const REACH_ABSOLUTE_SLACK: f64 = 1e-3;
 
+/// Candidate 3's lower bound decides a pair only when above this (m) plus
+/// the relative slack times the magnitudes involved: far above the rounding
+/// of the bound and of the closed form (a few ulps of those magnitudes).
+const LOWER_BOUND_ABSOLUTE_SLACK: f64 = 1e-6;
+/// Relative slack of Candidate 3's lower bound.
+const LOWER_BOUND_RELATIVE_SLACK: f64 = 1e-9;
+
 /// `u = 2⁻²⁴`, the unit roundoff of f32.
 const F32_UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
 /// The f32 pre-filter's absolute slack in units of `u·(X + K)`: the bound
@@ -68,6 +75,33 @@ const SPREAD: [u64; 256] = {
             l += 1;
         }
         b += 1;
+    }
+    t
+};
+
+/// Bit `l` of the result is byte `l` of `word`, for bytes that are 0 or 1:
+/// the product's top byte collects byte `l` times `2^l` with no carry into it
+/// (every lower byte of the product sums to below 256).
+#[inline(always)]
+const fn flag_mask(word: u64) -> u8 {
+    (word.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
+}
+
+/// `SET_POSITIONS[m]`: byte `r` is the position of the `r`-th set bit of
+/// `m` (then zeros): a mask's kept offsets in order.
+const SET_POSITIONS: [u64; 256] = {
+    let mut t = [0u64; 256];
+    let mut m = 0;
+    while m < 256 {
+        let (mut l, mut r) = (0, 0);
+        while l < 8 {
+            if (m >> l) & 1 == 1 {
+                t[m] |= (l as u64) << (8 * r);
+                r += 1;
+            }
+            l += 1;
+        }
+        m += 1;
     }
     t
 };
@@ -443,26 +477,37 @@ impl Fleet {
         for i in 0..n {
             let row = &mut flags[i + 1..];
             self.prefilter_row(i, row);
+            // Eight flags at a time and without branches (a row's kept pairs
+            // are too scattered for a branch per flag or per word to be
+            // predicted): the eight 0/1 bytes become an 8-bit mask, the
+            // mask's set positions come from a table, all eight candidates
+            // are written and the length advances by the mask's popcount.
             survivors.clear();
-            // Eight flags at a time: a row is mostly rejections.
+            survivors.resize(row.len() + 8, 0);
+            let mut kept = 0usize;
             let mut chunks = row.chunks_exact(8);
-            let mut base = i + 1;
+            let mut base = (i + 1) as u32;
             for chunk in &mut chunks {
                 let word = u64::from_le_bytes([
                     chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7],
                 ]);
-                let mut bits = word;
-                while bits != 0 {
-                    survivors.push((base + (bits.trailing_zeros() / 8) as usize) as u32);
-                    bits &= bits - 1;
+                let mask = flag_mask(word);
+                let positions = SET_POSITIONS[mask as usize].to_le_bytes();
+                if let Some(slot) = survivors.get_mut(kept..kept + 8) {
+                    for (s, &o) in slot.iter_mut().zip(&positions) {
+                        *s = base + u32::from(o);
+                    }
                 }
+                kept += mask.count_ones() as usize;
                 base += 8;
             }
             for (o, &keep) in chunks.remainder().iter().enumerate() {
-                if keep != 0 {
-                    survivors.push((base + o) as u32);
+                if let Some(s) = survivors.get_mut(kept) {
+                    *s = base + o as u32;
                 }
+                kept += usize::from(keep);
             }
+            survivors.truncate(kept);
             self.evaluate_row(i, &survivors, &mut pending, &mut verdicts);
             for &v in &verdicts {
                 tally.add(v);
@@ -562,11 +607,23 @@ impl Fleet {
             verdicts.push(out);
         }
         // Pass 3: the closed form where neither bound decides.
+        // A pair whose lower bound ([`candidate3_lower_bound`]) is above zero
+        // by more than every rounding of the two computations is decided
+        // without the cubic.
         for c in pending.iter().filter(|c| c.need != 0) {
+            let w2 = c.v[0] * c.v[0] + c.v[1] * c.v[1];
+            let w = f64::sqrt(w2);
+            let cross = c.p[0] * c.v[1] - c.p[1] * c.v[0];
+            let line_miss = if w > 0.0 { cross.abs() / w } else { c.d_min };
+            let err = [c.vhat[0] - c.v[0], c.vhat[1] - c.v[1]];
+            let delta = f64::sqrt(err[0] * err[0] + err[1] * err[1]);
             let mut need = c.need;
             while need != 0 {
                 let k = need.trailing_zeros() as usize;
-                if candidate3_min_margin(c.p, c.v, c.vhat, c.len, intervals[k], c.a_term, c.d_min) < 0.0 {
+                let dt = intervals[k];
+                let bound = candidate3_lower_bound(line_miss, w, delta, dt, c.a_term, c.d_min);
+                let slack = LOWER_BOUND_ABSOLUTE_SLACK + LOWER_BOUND_RELATIVE_SLACK * (c.d_min + c.a_term + dt * (w + delta));
+                if !(bound > slack) && candidate3_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, c.d_min) {
                     verdicts[c.survivor as usize] |= verdict_bit(k, C3);
                 }
                 need &= need - 1;
@@ -674,6 +731,42 @@ fn resolve_every_profile(s: &AircraftState, params: &Parameters) -> [AircraftTer
 /// instant (clipped into the interval). `d_min` is the CPA distance already
 /// computed.
 pub fn candidate3_min_margin(p: [f64; 2], v: [f64; 2], vhat: [f64; 2], len: f64, dt: f64, a: f64, d_min: f64) -> f64 {
+    let mut best = f64::INFINITY;
+    candidate3_margins(p, v, vhat, len, dt, a, d_min, |m| {
+        best = best.min(m);
+        false
+    });
+    best
+}
+
+/// `candidate3_min_margin(…) < 0`, stopping at the first candidate margin
+/// below zero (the cubic's root is tried first, where a violation usually
+/// is): the same candidates with the same operations, so the same verdict.
+pub fn candidate3_violated(p: [f64; 2], v: [f64; 2], vhat: [f64; 2], len: f64, dt: f64, a: f64, d_min: f64) -> bool {
+    let mut violated = false;
+    candidate3_margins(p, v, vhat, len, dt, a, d_min, |m| {
+        violated = m < 0.0;
+        violated
+    });
+    violated
+}
+
+/// Calls `visit` with the margin at every candidate instant of
+/// [`candidate3_min_margin`] (`d_min − a` first, then the cubic's roots, the
+/// point where the closing speed changes sign and the interval's ends) until
+/// it returns true.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn candidate3_margins(
+    p: [f64; 2],
+    v: [f64; 2],
+    vhat: [f64; 2],
+    len: f64,
+    dt: f64,
+    a: f64,
+    d_min: f64,
+    mut visit: impl FnMut(f64) -> bool,
+) {
     let margin_at = |t: f64| {
         let t = t.clamp(0.0, len);
         let q = [p[0] + v[0] * t, p[1] + v[1] * t];
@@ -685,39 +778,68 @@ pub fn candidate3_min_margin(p: [f64; 2], v: [f64; 2], vhat: [f64; 2], len: f64,
         };
         libm::sqrt(d2) - (a + (if s > 0.0 { s } else { 0.0 }) * dt)
     };
-    let mut best = (d_min - a).min(margin_at(0.0)).min(margin_at(len));
+    if visit(d_min - a) {
+        return;
+    }
     let w2 = v[0] * v[0] + v[1] * v[1];
-    if w2.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
-        // Constant geometry: the ends are every instant.
-        return best;
-    }
-    let w = libm::sqrt(w2);
-    let tau = -(p[0] * v[0] + p[1] * v[1]) / w2;
-    let c = p[0] * -v[1] + p[1] * v[0];
-    let m2 = c * c / w2;
-    let alpha = (vhat[0] * v[0] + vhat[1] * v[1]) / w2;
-    let beta = (vhat[0] * -v[1] + vhat[1] * v[0]) / w2;
-    let time_of = |u: f64| tau - u / w;
-    // Where s changes sign: α·w·u = β·c.
-    if alpha != 0.0 {
-        best = best.min(margin_at(time_of(beta * c / (alpha * w))));
-    }
-    let big_p = m2 - dt * beta * c;
-    let big_q = dt * alpha * w * m2;
-    let mut roots = [f64::NAN; 3];
-    if big_p > 0.0 {
-        // One real root; odd in Q, so solve for |Q| with the paper's form.
-        let r = candidate3_root(libm::sqrt(big_p), libm::fabs(big_q) / big_p);
-        roots[0] = if big_q < 0.0 { -r } else { r };
-    } else {
-        depressed_cubic_roots(big_p, big_q, &mut roots);
-    }
-    for u in roots {
-        if u.is_finite() {
-            best = best.min(margin_at(time_of(u)));
+    if w2.partial_cmp(&0.0) == Some(core::cmp::Ordering::Greater) {
+        let w = libm::sqrt(w2);
+        let tau = -(p[0] * v[0] + p[1] * v[1]) / w2;
+        let c = p[0] * -v[1] + p[1] * v[0];
+        let m2 = c * c / w2;
+        let alpha = (vhat[0] * v[0] + vhat[1] * v[1]) / w2;
+        let beta = (vhat[0] * -v[1] + vhat[1] * v[0]) / w2;
+        let time_of = |u: f64| tau - u / w;
+        let big_p = m2 - dt * beta * c;
+        let big_q = dt * alpha * w * m2;
+        let mut roots = [f64::NAN; 3];
+        if big_p > 0.0 {
+            // One real root; odd in Q, so solve for |Q| with the paper's form.
+            let r = candidate3_root(libm::sqrt(big_p), libm::fabs(big_q) / big_p);
+            roots[0] = if big_q < 0.0 { -r } else { r };
+        } else {
+            depressed_cubic_roots(big_p, big_q, &mut roots);
+        }
+        for u in roots {
+            if u.is_finite() && visit(margin_at(time_of(u))) {
+                return;
+            }
+        }
+        // Where s changes sign: α·w·u = β·c.
+        if alpha != 0.0 && visit(margin_at(time_of(beta * c / (alpha * w)))) {
+            return;
         }
     }
-    best
+    // The ends (with constant geometry, every instant).
+    if visit(margin_at(0.0)) {
+        return;
+    }
+    visit(margin_at(len));
+}
+
+/// A lower bound of [`candidate3_min_margin`] without the cubic, from the
+/// relative track's line miss distance `m = |p × v|/|v|`, `k = Δt·|v|` and
+/// the decoding error `δ = |Δv̂ − v|` of the relative velocity.
+///
+/// The receiver's closing speed is at most the true one plus `δ`, and the
+/// true one is `|v|·u/d` before the CPA (`u` the along-track distance to
+/// it, `d = √(m² + u²)`) and negative after it; so every instant's margin is
+/// at least `d − k·√(1 − m²/d²) − a − Δt·δ`. With `√(1 − x) ≤ 1 − x/2`
+/// that is at least `φ(d) = d − k + k·m²/(2d²) − a − Δt·δ`, whose minimum
+/// over `d ≥ m` is `m − k/2 − …` for `k ≤ m` and `1.5·∛(k·m²) − k − …`
+/// otherwise, where `∛(k·m·m)` is at least the harmonic mean
+/// `3km/(m + 2k)`. After the CPA the margin is at least `m − a − Δt·δ`,
+/// above both. Constant geometry (`v = 0`): the distance is `d_min` and the
+/// closing speed at most `δ`.
+#[inline]
+fn candidate3_lower_bound(line_miss: f64, w: f64, delta: f64, dt: f64, a: f64, d_min: f64) -> f64 {
+    if w <= 0.0 {
+        return d_min - a - dt * delta;
+    }
+    let k = dt * w;
+    let m = line_miss;
+    let g = if k <= m { m - 0.5 * k } else { 4.5 * k * m / (m + 2.0 * k) - k };
+    g - a - dt * delta
 }
 
 /// Real roots of `u³ + P·u − Q = 0` for `P ≤ 0` (Cardano / Viète).
@@ -822,6 +944,20 @@ mod tests {
         }
     }
 
+    /// `flag_mask` and `SET_POSITIONS` give every word of 0/1 bytes' set
+    /// offsets, in order.
+    #[test]
+    fn flag_mask_and_positions_for_every_mask() {
+        for m in 0u32..256 {
+            let bytes: [u8; 8] = core::array::from_fn(|l| ((m >> l) & 1) as u8);
+            let mask = flag_mask(u64::from_le_bytes(bytes));
+            assert_eq!(u32::from(mask), m);
+            let expected: Vec<u8> = (0..8).filter(|&l| (m >> l) & 1 == 1).collect();
+            let positions = SET_POSITIONS[m as usize].to_le_bytes();
+            assert_eq!(&positions[..expected.len()], &expected[..], "mask {m:08b}");
+        }
+    }
+
     #[test]
     fn cubic_roots() {
         for &(p, q) in &[(-3.0, 0.5), (-3.0, -1.0), (-1.0, 5.0), (0.0, 8.0), (-12.0, 16.0), (-0.5, 0.0)] {
@@ -904,6 +1040,34 @@ mod tests {
             let step = stepped(p, v, va, vb, len, dt, a);
             prop_assert!(closed <= step + 1e-9, "closed {} stepped {}", closed, step);
             prop_assert!(step - closed <= 1e-3, "closed {} stepped {}", closed, step);
+        }
+
+        /// The lower bound is never above the closed form's margin, and the
+        /// early-stopping verdict is the margin's sign.
+        #[test]
+        fn lower_bound_and_early_verdict(
+            p in prop::array::uniform2(-800.0..800.0f64),
+            v in prop::array::uniform2(-60.0..60.0f64),
+            err in prop::array::uniform2(-1.0..1.0f64),
+            scale in prop_oneof![Just(0.0), Just(0.3), Just(30.0)],
+            still in prop::bool::weighted(0.05),
+            len in 1.0..200.0f64,
+            dt in 0.01..5.0f64,
+            a in 0.0..20.0f64,
+        ) {
+            let v = if still { [0.0, 0.0] } else { v };
+            let vhat = [v[0] + scale * err[0], v[1] + scale * err[1]];
+            let w2 = v[0] * v[0] + v[1] * v[1];
+            let tau = if w2 > 0.0 { -(p[0] * v[0] + p[1] * v[1]) / w2 } else { 0.0 };
+            let tc = tau.clamp(0.0, len);
+            let d_min = libm::hypot(p[0] + v[0] * tc, p[1] + v[1] * tc);
+            let margin = candidate3_min_margin(p, v, vhat, len, dt, a, d_min);
+            prop_assert_eq!(candidate3_violated(p, v, vhat, len, dt, a, d_min), margin < 0.0);
+            let w = w2.sqrt();
+            let line_miss = if w > 0.0 { (p[0] * v[1] - p[1] * v[0]).abs() / w } else { d_min };
+            let delta = libm::hypot(vhat[0] - v[0], vhat[1] - v[1]);
+            let bound = candidate3_lower_bound(line_miss, w, delta, dt, a, d_min);
+            prop_assert!(bound <= margin + 1e-9 * (1.0 + margin.abs()), "bound {} margin {}", bound, margin);
         }
 
         /// Without quantisation (Δv̂ = Δv) the closed form is the library's
