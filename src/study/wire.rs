@@ -70,6 +70,10 @@ pub enum WireError {
 const REFERENCE_LAT_LON_DEG: (f64, f64) = (50.86, 4.68);
 /// Metres per degree of latitude used for the informational position.
 const METRES_PER_DEGREE: f64 = 111_320.0;
+/// Metres per degree of longitude at the reference latitude:
+/// `METRES_PER_DEGREE · cos(50.86°)` as libm computes it (a test holds the
+/// literal to that bit for bit), so that no aircraft pays for a cosine.
+const METRES_PER_DEGREE_LONGITUDE: f64 = 70267.12500818979;
 
 /// The value the aircraft sends as its error (m): `|X|` or σ.
 pub fn sent_error_m(flight: &Flight, model: ErrorModel, sigma_m: f64) -> f64 {
@@ -106,7 +110,7 @@ pub fn broadcast(
 ) -> Result<(Location, Extension), WireError> {
     let (lat0, lon0) = REFERENCE_LAT_LON_DEG;
     let lat = lat0 + flight.start[1] / METRES_PER_DEGREE;
-    let lon = lon0 + flight.start[0] / (METRES_PER_DEGREE * libm::cos(lat0.to_radians()));
+    let lon = lon0 + flight.start[0] / METRES_PER_DEGREE_LONGITUDE;
     let location = Location::default()
         .with_status(Status::AIRBORNE)
         .with_latitude(Angle::latitude("latitude", lat)?)
@@ -214,6 +218,12 @@ pub fn aircraft_state(
 mod tests {
     use super::*;
     use crate::study::model::{FleetModel, batch_flights};
+
+    #[test]
+    fn longitude_scale_is_the_cosine_of_the_reference_latitude() {
+        let computed = METRES_PER_DEGREE * libm::cos(REFERENCE_LAT_LON_DEG.0.to_radians());
+        assert_eq!(METRES_PER_DEGREE_LONGITUDE.to_bits(), computed.to_bits(), "{computed:?}");
+    }
 
     #[test]
     fn decoded_values_are_the_sent_ones_quantised() {
