@@ -102,6 +102,7 @@ pub fn direction_deg(flight: &Flight) -> f64 {
 
 /// The Location message and the Candidate 3 extension the aircraft sends
 /// (interval `interval_s`).
+#[inline]
 pub fn broadcast(
     flight: &Flight,
     model: ErrorModel,
@@ -130,6 +131,7 @@ pub fn broadcast(
 }
 
 /// Encodes both messages to their 25 bytes and decodes them again.
+#[inline]
 pub fn over_the_air(location: &Location, extension: &Extension) -> Result<(Location, Extension), WireError> {
     let location = match Message::decode(&Message::Location(*location).encode()) {
         Ok(Message::Location(l)) => l,
@@ -146,6 +148,7 @@ pub fn over_the_air(location: &Location, extension: &Extension) -> Result<(Locat
 /// construction: the extension names the Location's timestamp). Position is
 /// left at the origin: the study takes positions from the true track. The
 /// interval is set by the caller per Δt.
+#[inline]
 pub fn receive(location: &Location, extension: &Extension, model: ErrorModel) -> AircraftState {
     let mut state = AircraftState::at(0.0, 0.0, Source::Truth);
     let speed = location.speed_horizontal().metres_per_second().map(f64::from);
@@ -198,6 +201,7 @@ pub fn wire_interval_s(interval_s: f64) -> Result<f64, WireError> {
 }
 
 /// One aircraft's evaluator input: over the wire (`quantise`) or exact.
+#[inline]
 pub fn aircraft_state(
     flight: &Flight,
     model: ErrorModel,
