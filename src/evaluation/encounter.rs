@@ -288,7 +288,10 @@ mod tests {
                 worst = worst.max((new - old).abs() / old);
                 let s = new / m;
                 let residual = s * s * s + s - kappa;
-                assert!(residual.abs() <= 8.0 * f64::EPSILON * (kappa + s * s * s + s), "κ={kappa} m={m}: residual {residual}");
+                assert!(
+                    residual.abs() <= 8.0 * f64::EPSILON * (kappa + s * s * s + s),
+                    "κ={kappa} m={m}: residual {residual}"
+                );
             }
         }
         // Against a 200-bit reference (mpmath, same grid): Cardano's form

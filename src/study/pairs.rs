@@ -106,6 +106,17 @@ const SET_POSITIONS: [u64; 256] = {
     t
 };
 
+/// `SET_COUNTS[m]`: the number of set bits of `m`.
+const SET_COUNTS: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut m = 0;
+    while m < 256 {
+        t[m] = (m as u32).count_ones() as u8;
+        m += 1;
+    }
+    t
+};
+
 /// Per-bit event counters of [`Fleet::count_events`]: byte counters, emptied
 /// into `u64`s before any byte can overflow.
 struct Tally<'a> {
@@ -164,6 +175,23 @@ struct Terms {
     speed: f64,
 }
 
+/// What the exact evaluation reads of one aircraft, in one record: the
+/// track (the first 64-byte line, all that pass 1 reads) and the terms of
+/// every profile. A row's kept pairs are scattered, so one record per
+/// aircraft touches four adjacent lines where seven columns touched seven
+/// or more scattered ones.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[repr(C, align(64))]
+struct ExactTrack {
+    start: [f64; 2],
+    velocity: [f64; 2],
+    t_start: f64,
+    t_end: f64,
+    /// Candidate 3's decoded velocity, NaN when unknown.
+    c3_velocity: [f64; 2],
+    terms: [Terms; 6],
+}
+
 /// A batch's aircraft, resolved once, as columns.
 #[derive(Debug, Default, Clone)]
 pub struct Fleet {
@@ -191,13 +219,9 @@ pub struct Fleet {
     pending: Vec<PendingC3>,
     /// The current row's verdicts, one per survivor.
     verdicts: Vec<u64>,
-    // Exact evaluation: the track as the evaluator's `Track` has it.
-    start: Vec<[f64; 2]>,
-    terms: Vec<[Terms; 6]>,
-    /// Candidate 3's decoded velocity, NaN when unknown.
-    c3_velocity: Vec<[f64; 2]>,
-    /// `|v̂|` (0 when unknown).
-    c3_speed: Vec<f64>,
+    /// Exact evaluation: the track as the evaluator's `Track` has it, and
+    /// the terms.
+    exact: Vec<ExactTrack>,
     intervals: Vec<f64>,
     /// Index of the largest interval.
     k_max: usize,
@@ -282,10 +306,14 @@ impl Fleet {
             self.t_start.push(f.takeoff_s);
             self.t_end.push(f.landing_s());
             self.reach.push(reach);
-            self.start.push(f.start);
-            self.terms.push(terms);
-            self.c3_velocity.push(velocity);
-            self.c3_speed.push(c3_speed);
+            self.exact.push(ExactTrack {
+                start: f.start,
+                velocity: f.velocity,
+                t_start: f.takeoff_s,
+                t_end: f.landing_s(),
+                c3_velocity: velocity,
+                terms,
+            });
         }
         self.flags.resize(flights.len(), 0);
         self.build_f32_columns();
@@ -342,10 +370,7 @@ impl Fleet {
         ] {
             v.clear();
         }
-        self.start.clear();
-        self.terms.clear();
-        self.c3_velocity.clear();
-        self.c3_speed.clear();
+        self.exact.clear();
         self.intervals.clear();
         self.flags.clear();
     }
@@ -354,16 +379,17 @@ impl Fleet {
     /// when profile `p` is violated at interval `k`. 0 when the two are never
     /// airborne together.
     pub fn evaluate(&self, i: usize, j: usize) -> u64 {
-        let t0 = self.t_start[i].max(self.t_start[j]);
-        let t1 = self.t_end[i].min(self.t_end[j]);
+        let (ei, ej) = (&self.exact[i], &self.exact[j]);
+        let t0 = ei.t_start.max(ej.t_start);
+        let t1 = ei.t_end.min(ej.t_end);
         // Never airborne together (or a NaN time).
         if t0.partial_cmp(&t1).is_none_or(|o| o.is_gt()) {
             return 0;
         }
         // The relative geometry exactly as `encounter::cpa` computes it.
-        let (si, sj) = (self.start[i], self.start[j]);
-        let (vi, vj) = ([self.vx[i], self.vy[i]], [self.vx[j], self.vy[j]]);
-        let (di, dj) = (t0 - self.t_start[i], t0 - self.t_start[j]);
+        let (si, sj) = (ei.start, ej.start);
+        let (vi, vj) = (ei.velocity, ej.velocity);
+        let (di, dj) = (t0 - ei.t_start, t0 - ej.t_start);
         let pa = [si[0] + vi[0] * di, si[1] + vi[1] * di];
         let pb = [sj[0] + vj[0] * dj, sj[1] + vj[1] * dj];
         let p = [pb[0] - pa[0], pb[1] - pa[1]];
@@ -375,7 +401,7 @@ impl Fleet {
         let (x, y) = (p[0] + v[0] * tc, p[1] + v[1] * tc);
         let d_min = libm::sqrt(x * x + y * y);
 
-        let (ti, tj) = (&self.terms[i], &self.terms[j]);
+        let (ti, tj) = (&ei.terms, &ej.terms);
         let intervals = &self.intervals[..];
         let mut out = 0u64;
         // MAC: mobility term 0, the same verdict at every Δt.
@@ -395,7 +421,7 @@ impl Fleet {
         let (a, b) = (&ti[C3], &tj[C3]);
         let airframe = (a.airframe + b.airframe) * 0.5;
         let localization = a.localization + b.localization;
-        let (vi_hat, vj_hat) = (self.c3_velocity[i], self.c3_velocity[j]);
+        let (vi_hat, vj_hat) = (ei.c3_velocity, ej.c3_velocity);
         if vi_hat[0].is_nan() || vj_hat[0].is_nan() {
             // Direction unknown: Candidate 2's radius.
             let speed_sum = a.speed + b.speed;
@@ -485,23 +511,21 @@ impl Fleet {
             survivors.clear();
             survivors.resize(row.len() + 8, 0);
             let mut kept = 0usize;
-            let mut chunks = row.chunks_exact(8);
+            let (chunks, remainder) = row.as_chunks::<8>();
             let mut base = (i + 1) as u32;
-            for chunk in &mut chunks {
-                let word = u64::from_le_bytes([
-                    chunk[0], chunk[1], chunk[2], chunk[3], chunk[4], chunk[5], chunk[6], chunk[7],
-                ]);
+            for chunk in chunks {
+                let word = u64::from_le_bytes(*chunk);
                 let mask = flag_mask(word);
                 let positions = SET_POSITIONS[mask as usize].to_le_bytes();
+                let candidates: [u32; 8] = core::array::from_fn(|l| base + u32::from(positions[l]));
                 if let Some(slot) = survivors.get_mut(kept..kept + 8) {
-                    for (s, &o) in slot.iter_mut().zip(&positions) {
-                        *s = base + u32::from(o);
-                    }
+                    slot.copy_from_slice(&candidates);
                 }
-                kept += mask.count_ones() as usize;
+                // A table, not `count_ones`: x86-64's baseline has no POPCNT.
+                kept += usize::from(SET_COUNTS[mask as usize]);
                 base += 8;
             }
-            for (o, &keep) in chunks.remainder().iter().enumerate() {
+            for (o, &keep) in remainder.iter().enumerate() {
                 if let Some(s) = survivors.get_mut(kept) {
                     *s = base + o as u32;
                 }
@@ -530,19 +554,20 @@ impl Fleet {
         verdicts.clear();
         pending.clear();
         let intervals = &self.intervals[..];
-        let ti = &self.terms[i];
-        let (tsi, tei, si) = (self.t_start[i], self.t_end[i], self.start[i]);
-        let vi = [self.vx[i], self.vy[i]];
-        let vi_hat = self.c3_velocity[i];
+        let ei = &self.exact[i];
+        let ti = &ei.terms;
+        let (tsi, tei, si, vi) = (ei.t_start, ei.t_end, ei.start, ei.velocity);
+        let vi_hat = ei.c3_velocity;
         // Pass 1, short bodies so that the out-of-order core overlaps the
         // division and square roots of several pairs: the CPA of each pair
         // (NaN when never airborne together) and Candidate 3's closing bound.
         pending.extend(survivors.iter().map(|&j| {
             let j = j as usize;
-            let t0 = tsi.max(self.t_start[j]);
-            let t1 = tei.min(self.t_end[j]);
-            let (sj, vj) = (self.start[j], [self.vx[j], self.vy[j]]);
-            let (di, dj) = (t0 - tsi, t0 - self.t_start[j]);
+            let ej = &self.exact[j];
+            let t0 = tsi.max(ej.t_start);
+            let t1 = tei.min(ej.t_end);
+            let (sj, vj) = (ej.start, ej.velocity);
+            let (di, dj) = (t0 - tsi, t0 - ej.t_start);
             let pa = [si[0] + vi[0] * di, si[1] + vi[1] * di];
             let pb = [sj[0] + vj[0] * dj, sj[1] + vj[1] * dj];
             let p = [pb[0] - pa[0], pb[1] - pa[1]];
@@ -561,7 +586,7 @@ impl Fleet {
         }));
         if !vi_hat[0].is_nan() {
             for c in pending.iter_mut() {
-                let vj_hat = self.c3_velocity[c.survivor as usize];
+                let vj_hat = self.exact[c.survivor as usize].c3_velocity;
                 c.vhat = [vj_hat[0] - vi_hat[0], vj_hat[1] - vi_hat[1]];
                 c.closing_max = f64::sqrt(c.vhat[0] * c.vhat[0] + c.vhat[1] * c.vhat[1]) * (1.0 + 1e-9) + 1e-9;
             }
@@ -570,31 +595,34 @@ impl Fleet {
         for (s, c) in pending.iter_mut().enumerate() {
             let j = c.survivor as usize;
             let d_min = c.d_min;
-            let tj = &self.terms[j];
+            let ej = &self.exact[j];
+            let tj = &ej.terms;
             let mut out = 0u64;
             let mac = d_min < (ti[0].airframe + tj[0].airframe) * 0.5 + (ti[0].localization + tj[0].localization) + 0.0;
             out |= u64::from(mac) * self.every_interval;
-            for pi in 1..C3 {
-                let (a, b) = (&ti[pi], &tj[pi]);
-                let airframe = (a.airframe + b.airframe) * 0.5;
-                let localization = a.localization + b.localization;
-                let speed_sum = a.speed + b.speed;
-                for (k, &dt) in intervals.iter().enumerate() {
-                    out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, pi);
-                }
+            // Profiles 1..=5 as constant radii `base + speed_sum·Δt` (the
+            // operations of `combine`: `(A + L) + S·Δt`), interval by
+            // interval with the profile loop of fixed length; Candidate 3's
+            // bits are kept only when a direction is unknown.
+            let mut base = [0.0f64; 5];
+            let mut speed_sum = [0.0f64; 5];
+            for q in 0..5 {
+                let (a, b) = (&ti[q + 1], &tj[q + 1]);
+                base[q] = (a.airframe + b.airframe) * 0.5 + (a.localization + b.localization);
+                speed_sum[q] = a.speed + b.speed;
             }
-            let (a, b) = (&ti[C3], &tj[C3]);
-            let airframe = (a.airframe + b.airframe) * 0.5;
-            let localization = a.localization + b.localization;
-            let mut need = 0u32;
-            if vi_hat[0].is_nan() || self.c3_velocity[j][0].is_nan() {
-                // Direction unknown: Candidate 2's radius.
-                let speed_sum = a.speed + b.speed;
-                for (k, &dt) in intervals.iter().enumerate() {
-                    out |= u64::from(d_min < airframe + localization + speed_sum * dt) * verdict_bit(k, C3);
+            for (k, &dt) in intervals.iter().enumerate() {
+                let mut group = 0u64;
+                for q in 0..5 {
+                    group |= u64::from(d_min < base[q] + speed_sum[q] * dt) << (q + 1);
                 }
-            } else {
-                let a_term = airframe + localization;
+                out |= group << (k * PROFILES.len());
+            }
+            let mut need = 0u32;
+            if !(vi_hat[0].is_nan() || ej.c3_velocity[0].is_nan()) {
+                // Direction known: Candidate 3 by its bounds, then the closed form.
+                out &= !(self.every_interval << C3);
+                let a_term = base[C3 - 1];
                 c.a_term = a_term;
                 let inside = d_min < a_term;
                 out |= u64::from(inside) * (self.every_interval << C3);
@@ -622,8 +650,11 @@ impl Fleet {
                 let k = need.trailing_zeros() as usize;
                 let dt = intervals[k];
                 let bound = candidate3_lower_bound(line_miss, w, delta, dt, c.a_term, c.d_min);
-                let slack = LOWER_BOUND_ABSOLUTE_SLACK + LOWER_BOUND_RELATIVE_SLACK * (c.d_min + c.a_term + dt * (w + delta));
-                if !(bound > slack) && candidate3_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, c.d_min) {
+                let slack =
+                    LOWER_BOUND_ABSOLUTE_SLACK + LOWER_BOUND_RELATIVE_SLACK * (c.d_min + c.a_term + dt * (w + delta));
+                // False for a NaN bound: then the closed form decides.
+                let bound_decides = bound > slack;
+                if !bound_decides && candidate3_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, c.d_min) {
                     verdicts[c.survivor as usize] |= verdict_bit(k, C3);
                 }
                 need &= need - 1;
@@ -955,6 +986,7 @@ mod tests {
             let expected: Vec<u8> = (0..8).filter(|&l| (m >> l) & 1 == 1).collect();
             let positions = SET_POSITIONS[m as usize].to_le_bytes();
             assert_eq!(&positions[..expected.len()], &expected[..], "mask {m:08b}");
+            assert_eq!(usize::from(SET_COUNTS[m as usize]), expected.len());
         }
     }
 
