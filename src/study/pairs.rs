@@ -53,6 +53,10 @@ const LOWER_BOUND_ABSOLUTE_SLACK: f64 = 1e-6;
 /// Relative slack of Candidate 3's lower bound.
 const LOWER_BOUND_RELATIVE_SLACK: f64 = 1e-9;
 
+/// Relative slack of the sweep's x-intervals (covers the rounding of an
+/// aircraft's x at take-off and landing in either evaluation).
+const SWEEP_RELATIVE_SLACK: f64 = 1e-9;
+
 /// `u = 2⁻²⁴`, the unit roundoff of f32.
 const F32_UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
 /// The f32 pre-filter's absolute slack in units of `u·(X + K)`: the bound
@@ -213,6 +217,13 @@ pub struct Fleet {
     t_start_f32: Vec<f32>,
     t_end_f32: Vec<f32>,
     reach_f32: Vec<f32>,
+    /// Sweep order: the aircraft sorted by the west end of their swept
+    /// x-interval (dilated by the reach); the f32 columns are in this order
+    /// and `order[a]` is the aircraft at sorted position `a`.
+    order: Vec<u32>,
+    /// Per sorted position `a`: the first sorted position whose west end is
+    /// east of `a`'s east end; pairs from there on cannot meet.
+    sweep_end: Vec<u32>,
     /// The kept `j` of the current row.
     survivors: Vec<u32>,
     /// The current row's pairs that need Candidate 3's closed form.
@@ -316,11 +327,56 @@ impl Fleet {
             });
         }
         self.flags.resize(flights.len(), 0);
+        self.build_sweep();
         self.build_f32_columns();
         Ok(())
     }
 
-    /// The f32 pre-filter columns, each reach widened by
+    /// The sweep order and each sorted row's end ([`Fleet::order`]).
+    ///
+    /// **Why no pair is lost.** A pair has a verdict bit only if its
+    /// distance at some common instant is below the sum of the reaches;
+    /// the x-distance is at most the distance, and each aircraft's x at
+    /// any of its airborne instants lies in `[min, max]` of its x at
+    /// take-off and landing (a straight track), widened here by its reach
+    /// and a rounding slack. So the two widened intervals overlap; sorted
+    /// by west end, the pair `(a, b)`, `a < b`, has `b` before `a`'s row
+    /// end. An aircraft with a NaN bound gets the whole line.
+    fn build_sweep(&mut self) {
+        let n = self.len();
+        let mut west = Vec::with_capacity(n);
+        let mut east = Vec::with_capacity(n);
+        for i in 0..n {
+            let x_start = self.x0[i] + self.vx[i] * self.t_start[i];
+            let x_end = self.x0[i] + self.vx[i] * self.t_end[i];
+            let slack = SWEEP_RELATIVE_SLACK
+                * (libm::fabs(self.x0[i])
+                    + libm::fabs(self.vx[i]) * libm::fabs(self.t_start[i]).max(libm::fabs(self.t_end[i])))
+                + REACH_ABSOLUTE_SLACK;
+            let widen = self.reach[i] + slack;
+            let (lo, hi) = (x_start.min(x_end) - widen, x_start.max(x_end) + widen);
+            if lo.is_nan() || hi.is_nan() || x_start.is_nan() || x_end.is_nan() {
+                west.push(f64::NEG_INFINITY);
+                east.push(f64::INFINITY);
+            } else {
+                west.push(lo);
+                east.push(hi);
+            }
+        }
+        self.order.clear();
+        self.order.extend(0..n as u32);
+        self.order.sort_unstable_by(|&a, &b| west[a as usize].total_cmp(&west[b as usize]));
+        let sorted_west: Vec<f64> = self.order.iter().map(|&a| west[a as usize]).collect();
+        self.sweep_end.clear();
+        self.sweep_end.extend(self.order.iter().enumerate().map(|(a, &i)| {
+            let hi = east[i as usize];
+            // West ends are sorted: the first one east of `hi`, never before a + 1.
+            let end = sorted_west.partition_point(|&w| w <= hi);
+            end.max(a + 1) as u32
+        }));
+    }
+
+    /// The f32 pre-filter columns (in sweep order), each reach widened by
     /// `δ = 64·u·(X + K)` and then by the factor `1 + 10⁻⁶` (see
     /// [`Fleet::prefilter_row`] for why that bounds every rounding).
     fn build_f32_columns(&mut self) {
@@ -335,9 +391,10 @@ impl Fleet {
             k_max = k_max.max((libm::fabs(self.vx[i]) + libm::fabs(self.vy[i])) * t);
         }
         let delta = PREFILTER_F32_SLACK_ULPS * F32_UNIT_ROUNDOFF * (x_max + k_max) + REACH_ABSOLUTE_SLACK;
+        let order = &self.order;
         let f32_of = |v: &[f64], out: &mut Vec<f32>| {
             out.clear();
-            out.extend(v.iter().map(|&x| x as f32));
+            out.extend(order.iter().map(|&i| v[i as usize] as f32));
         };
         f32_of(&self.x0, &mut self.x0_f32);
         f32_of(&self.y0, &mut self.y0_f32);
@@ -348,7 +405,8 @@ impl Fleet {
         self.reach_f32.clear();
         // A reach that is NaN or too large for f32 becomes +∞ (or NaN): `≤`
         // with NaN rejects, so a NaN reach is made +∞ to keep the pair.
-        self.reach_f32.extend(self.reach.iter().map(|&h| {
+        self.reach_f32.extend(self.order.iter().map(|&i| {
+            let h = self.reach[i as usize];
             let widened = ((h + delta) * (1.0 + PREFILTER_F32_RELATIVE_SLACK)) as f32;
             if widened.is_nan() { f32::INFINITY } else { widened }
         }));
@@ -371,6 +429,8 @@ impl Fleet {
             v.clear();
         }
         self.exact.clear();
+        self.order.clear();
+        self.sweep_end.clear();
         self.intervals.clear();
         self.flags.clear();
     }
@@ -454,19 +514,26 @@ impl Fleet {
         let n = self.len();
         let mut flags = core::mem::take(&mut self.flags);
         flags.resize(n, 0);
-        for i in 0..n {
-            self.prefilter_row(i, &mut flags[i + 1..]);
-            for (off, &keep) in flags[i + 1..].iter().enumerate() {
+        let mut events = Vec::new();
+        for a in 0..n {
+            let end = self.sweep_end[a] as usize;
+            self.prefilter_row(a, &mut flags[a + 1..end]);
+            for (off, &keep) in flags[a + 1..end].iter().enumerate() {
                 if keep != 0 {
-                    let j = i + 1 + off;
+                    let (i, j) = (self.order[a] as usize, self.order[a + 1 + off] as usize);
+                    let (i, j) = (i.min(j), i.max(j));
                     let v = self.evaluate(i, j);
                     if v != 0 {
-                        f(i, j, v);
+                        events.push((i, j, v));
                     }
                 }
             }
         }
         self.flags = flags;
+        events.sort_unstable_by_key(|&(i, j, _)| (i, j));
+        for (i, j, v) in events {
+            f(i, j, v);
+        }
     }
 
     /// Calls `f(i, j, verdicts)` for every pair with at least one violation,
@@ -500,9 +567,10 @@ impl Fleet {
             words: (self.intervals.len() * PROFILES.len()).div_ceil(8),
             out: counts,
         };
-        for i in 0..n {
-            let row = &mut flags[i + 1..];
-            self.prefilter_row(i, row);
+        for a in 0..n {
+            let end = self.sweep_end[a] as usize;
+            let row = &mut flags[a + 1..end];
+            self.prefilter_row(a, row);
             // Eight flags at a time and without branches (a row's kept pairs
             // are too scattered for a branch per flag or per word to be
             // predicted): the eight 0/1 bytes become an 8-bit mask, the
@@ -512,7 +580,7 @@ impl Fleet {
             survivors.resize(row.len() + 8, 0);
             let mut kept = 0usize;
             let (chunks, remainder) = row.as_chunks::<8>();
-            let mut base = (i + 1) as u32;
+            let mut base = (a + 1) as u32;
             for chunk in chunks {
                 let word = u64::from_le_bytes(*chunk);
                 let mask = flag_mask(word);
@@ -532,6 +600,11 @@ impl Fleet {
                 kept += usize::from(keep);
             }
             survivors.truncate(kept);
+            // Sorted positions to aircraft.
+            for s in survivors.iter_mut() {
+                *s = self.order.get(*s as usize).copied().unwrap_or(0);
+            }
+            let i = self.order[a] as usize;
             self.evaluate_row(i, &survivors, &mut pending, &mut verdicts);
             for &v in &verdicts {
                 tally.add(v);
@@ -941,6 +1014,9 @@ mod tests {
                 fleet.x0[j] += q[0] * shift;
                 fleet.y0[j] += q[1] * shift;
             }
+            // The f32 columns in the aircraft's own order, so that pair
+            // (m, m + 1) is row m's first flag.
+            fleet.order = (0..flights.len() as u32).collect();
             fleet.build_f32_columns();
             let mut flags = vec![0u8; flights.len()];
             for m in (0..flights.len()).step_by(2) {

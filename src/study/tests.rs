@@ -66,6 +66,24 @@ fn prefilter_equals_exhaustive() {
     assert!(total > 1000, "the runs must have events to compare: {total}");
 }
 
+/// The sweep evaluates a pair with either aircraft as the row's: the
+/// verdicts are the same bit for bit.
+#[test]
+fn evaluation_is_symmetric() {
+    let mut events = 0;
+    for c in variants() {
+        let (_, _, fleet) = fleet_of(&c, 150, 2);
+        for i in 0..fleet.len() {
+            for j in i + 1..fleet.len() {
+                let v = fleet.evaluate(i, j);
+                assert_eq!(v, fleet.evaluate(j, i), "{c:?} pair {i},{j}");
+                events += usize::from(v != 0);
+            }
+        }
+    }
+    assert!(events > 100, "{events}");
+}
+
 #[test]
 fn verdicts_nest() {
     // Per pair: MAC ⊂ every profile; Δt smaller ⊂ Δt larger; C3 ⊂ C2 ⊂ C1 ⊂ Remote ID.
