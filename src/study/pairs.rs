@@ -224,6 +224,8 @@ pub struct Fleet {
     /// Per sorted position `a`: the first sorted position whose west end is
     /// east of `a`'s east end; pairs from there on cannot meet.
     sweep_end: Vec<u32>,
+    /// [`Fleet::build_sweep`]'s scratch: west and east ends per aircraft, west ends sorted.
+    sweep_scratch: [Vec<f64>; 3],
     /// The kept `j` of the current row.
     survivors: Vec<u32>,
     /// The current row's pairs that need Candidate 3's closed form.
@@ -344,8 +346,9 @@ impl Fleet {
     /// end. An aircraft with a NaN bound gets the whole line.
     fn build_sweep(&mut self) {
         let n = self.len();
-        let mut west = Vec::with_capacity(n);
-        let mut east = Vec::with_capacity(n);
+        let [mut west, mut east, mut sorted_west] = core::mem::take(&mut self.sweep_scratch);
+        west.clear();
+        east.clear();
         for i in 0..n {
             let x_start = self.x0[i] + self.vx[i] * self.t_start[i];
             let x_end = self.x0[i] + self.vx[i] * self.t_end[i];
@@ -366,7 +369,8 @@ impl Fleet {
         self.order.clear();
         self.order.extend(0..n as u32);
         self.order.sort_unstable_by(|&a, &b| west[a as usize].total_cmp(&west[b as usize]));
-        let sorted_west: Vec<f64> = self.order.iter().map(|&a| west[a as usize]).collect();
+        sorted_west.clear();
+        sorted_west.extend(self.order.iter().map(|&a| west[a as usize]));
         self.sweep_end.clear();
         self.sweep_end.extend(self.order.iter().enumerate().map(|(a, &i)| {
             let hi = east[i as usize];
@@ -374,6 +378,7 @@ impl Fleet {
             let end = sorted_west.partition_point(|&w| w <= hi);
             end.max(a + 1) as u32
         }));
+        self.sweep_scratch = [west, east, sorted_west];
     }
 
     /// The f32 pre-filter columns (in sweep order), each reach widened by
