@@ -150,6 +150,51 @@ pub fn over_the_air(location: &Location, extension: &Extension) -> Result<(Locat
 /// interval is set by the caller per Δt.
 #[inline]
 pub fn receive(location: &Location, extension: &Extension, model: ErrorModel) -> AircraftState {
+    receive_with(location, extension, model, None)
+}
+
+/// `sin` and `cos` of every whole degree 0–360, as
+/// [`Velocity::from_speed_direction`] computes them: the Location carries
+/// whole degrees, so a sweep computes the 361 pairs once instead of one
+/// `sincos` per aircraft.
+#[derive(Debug, Clone)]
+pub struct DirectionTable([(f64, f64); 361]);
+
+impl DirectionTable {
+    /// The table.
+    pub fn new() -> Self {
+        Self(core::array::from_fn(|d| libm::sincos((d as f64).to_radians())))
+    }
+
+    /// The velocity of `speed_mps` along `direction_deg`, bit for bit
+    /// `Velocity::from_speed_direction`: from the table for a whole degree,
+    /// computed otherwise.
+    #[inline]
+    pub fn velocity(&self, speed_mps: f64, direction_deg: f64) -> Velocity {
+        let whole = direction_deg as usize;
+        match self.0.get(whole) {
+            Some(&(s, c)) if whole as f64 == direction_deg => {
+                Velocity { east_mps: speed_mps * s, north_mps: speed_mps * c }
+            }
+            _ => Velocity::from_speed_direction(speed_mps, direction_deg),
+        }
+    }
+}
+
+impl Default for DirectionTable {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// [`receive`], the velocity from `table` when given.
+#[inline]
+pub fn receive_with(
+    location: &Location,
+    extension: &Extension,
+    model: ErrorModel,
+    table: Option<&DirectionTable>,
+) -> AircraftState {
     let mut state = AircraftState::at(0.0, 0.0, Source::Truth);
     let speed = location.speed_horizontal().metres_per_second().map(f64::from);
     if let Some(v) = speed {
@@ -170,7 +215,10 @@ pub fn receive(location: &Location, extension: &Extension, model: ErrorModel) ->
     }
     let direction = location.direction().degrees().filter(|d| *d <= 360.0);
     if let (true, Some(v), Some(d)) = (body.candidate.declares_track(), speed, direction) {
-        let v = Velocity::from_speed_direction(v, f64::from(d));
+        let v = match table {
+            Some(t) => t.velocity(v, f64::from(d)),
+            None => Velocity::from_speed_direction(v, f64::from(d)),
+        };
         state = state.with_velocity(v.east_mps, v.north_mps, Source::Location);
     }
     state
@@ -209,10 +257,24 @@ pub fn aircraft_state(
     interval_s: f64,
     quantise: bool,
 ) -> Result<AircraftState, WireError> {
+    aircraft_state_with(flight, model, sigma_m, interval_s, quantise, None)
+}
+
+/// [`aircraft_state`], the decoded velocity from `table` when given (the
+/// same bits).
+#[inline]
+pub fn aircraft_state_with(
+    flight: &Flight,
+    model: ErrorModel,
+    sigma_m: f64,
+    interval_s: f64,
+    quantise: bool,
+    table: Option<&DirectionTable>,
+) -> Result<AircraftState, WireError> {
     if quantise {
         let (location, extension) = broadcast(flight, model, sigma_m, interval_s)?;
         let (location, extension) = over_the_air(&location, &extension)?;
-        Ok(receive(&location, &extension, model))
+        Ok(receive_with(&location, &extension, model, table))
     } else {
         Ok(exact(flight, model, sigma_m))
     }
@@ -222,6 +284,30 @@ pub fn aircraft_state(
 mod tests {
     use super::*;
     use crate::study::model::{FleetModel, batch_flights};
+
+    /// The table's velocities are `Velocity::from_speed_direction`'s, bit for
+    /// bit, for every whole degree and in between; and the states built with
+    /// it are the states built without.
+    #[test]
+    fn direction_table_is_from_speed_direction() {
+        let table = DirectionTable::new();
+        for tenth in 0..=3700 {
+            let d = f64::from(tenth) / 10.0;
+            for v in [0.0, 0.25, 12.75, 63.75, 255.0] {
+                assert_eq!(table.velocity(v, d), Velocity::from_speed_direction(v, d), "{v} m/s at {d}°");
+            }
+        }
+        let mut f = Vec::new();
+        batch_flights(5, 500, 1, &FleetModel::default(), &mut f);
+        for x in &f {
+            for model in [ErrorModel::Realised, ErrorModel::Broadcast] {
+                assert_eq!(
+                    aircraft_state_with(x, model, 1.9, 0.1, true, Some(&table)).unwrap(),
+                    aircraft_state(x, model, 1.9, 0.1, true).unwrap()
+                );
+            }
+        }
+    }
 
     #[test]
     fn longitude_scale_is_the_cosine_of_the_reference_latitude() {
