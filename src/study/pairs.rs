@@ -91,16 +91,16 @@ const fn flag_mask(word: u64) -> u8 {
     (word.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
 }
 
-/// `SET_POSITIONS[m]`: byte `r` is the position of the `r`-th set bit of
-/// `m` (then zeros): a mask's kept offsets in order.
-const SET_POSITIONS: [u64; 256] = {
-    let mut t = [0u64; 256];
+/// `SET_POSITIONS[m][r]`: the position of the `r`-th set bit of `m` (then
+/// zeros): a mask's kept offsets in order (8 KiB).
+static SET_POSITIONS: [[u32; 8]; 256] = {
+    let mut t = [[0u32; 8]; 256];
     let mut m = 0;
     while m < 256 {
         let (mut l, mut r) = (0, 0);
         while l < 8 {
             if (m >> l) & 1 == 1 {
-                t[m] |= (l as u64) << (8 * r);
+                t[m][r] = l as u32;
                 r += 1;
             }
             l += 1;
@@ -566,6 +566,9 @@ impl Fleet {
         let mut pending = core::mem::take(&mut self.pending);
         let mut verdicts = core::mem::take(&mut self.verdicts);
         flags.resize(n, 0);
+        // Room for a whole row and the eight candidates a chunk writes past
+        // the kept ones: sized once per batch, never zeroed per row.
+        survivors.resize(n + 8, 0);
         let mut tally = Tally {
             bytes: [0; 8],
             pending: 0,
@@ -581,16 +584,25 @@ impl Fleet {
             // predicted): the eight 0/1 bytes become an 8-bit mask, the
             // mask's set positions come from a table, all eight candidates
             // are written and the length advances by the mask's popcount.
-            survivors.clear();
-            survivors.resize(row.len() + 8, 0);
             let mut kept = 0usize;
             let (chunks, remainder) = row.as_chunks::<8>();
             let mut base = (a + 1) as u32;
             for chunk in chunks {
                 let word = u64::from_le_bytes(*chunk);
                 let mask = flag_mask(word);
-                let positions = SET_POSITIONS[mask as usize].to_le_bytes();
-                let candidates: [u32; 8] = core::array::from_fn(|l| base + u32::from(positions[l]));
+                // Whole u32 lanes from the table, so that the eight additions
+                // and stores vectorise.
+                let p = &SET_POSITIONS[mask as usize];
+                let candidates = [
+                    base + p[0],
+                    base + p[1],
+                    base + p[2],
+                    base + p[3],
+                    base + p[4],
+                    base + p[5],
+                    base + p[6],
+                    base + p[7],
+                ];
                 if let Some(slot) = survivors.get_mut(kept..kept + 8) {
                     slot.copy_from_slice(&candidates);
                 }
@@ -604,13 +616,13 @@ impl Fleet {
                 }
                 kept += usize::from(keep);
             }
-            survivors.truncate(kept);
+            let row_survivors = survivors.get_mut(..kept).unwrap_or_default();
             // Sorted positions to aircraft.
-            for s in survivors.iter_mut() {
+            for s in row_survivors.iter_mut() {
                 *s = self.order.get(*s as usize).copied().unwrap_or(0);
             }
             let i = self.order[a] as usize;
-            self.evaluate_row(i, &survivors, &mut pending, &mut verdicts);
+            self.evaluate_row(i, row_survivors, &mut pending, &mut verdicts);
             for &v in &verdicts {
                 tally.add(v);
             }
@@ -1064,8 +1076,8 @@ mod tests {
             let bytes: [u8; 8] = core::array::from_fn(|l| ((m >> l) & 1) as u8);
             let mask = flag_mask(u64::from_le_bytes(bytes));
             assert_eq!(u32::from(mask), m);
-            let expected: Vec<u8> = (0..8).filter(|&l| (m >> l) & 1 == 1).collect();
-            let positions = SET_POSITIONS[m as usize].to_le_bytes();
+            let expected: Vec<u32> = (0..8).filter(|&l| (m >> l) & 1 == 1).collect();
+            let positions = SET_POSITIONS[m as usize];
             assert_eq!(&positions[..expected.len()], &expected[..], "mask {m:08b}");
             assert_eq!(usize::from(SET_COUNTS[m as usize]), expected.len());
         }
