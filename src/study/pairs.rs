@@ -735,6 +735,8 @@ impl Fleet {
             let line_miss = if w > 0.0 { cross.abs() / w } else { c.d_min };
             let err = [c.vhat[0] - c.v[0], c.vhat[1] - c.v[1]];
             let delta = f64::sqrt(err[0] * err[0] + err[1] * err[1]);
+            // The unclipped CPA time, for the quick violation test.
+            let tau = -(c.p[0] * c.v[0] + c.p[1] * c.v[1]) / w2;
             let mut need = c.need;
             while need != 0 {
                 let k = need.trailing_zeros() as usize;
@@ -744,7 +746,10 @@ impl Fleet {
                     LOWER_BOUND_ABSOLUTE_SLACK + LOWER_BOUND_RELATIVE_SLACK * (c.d_min + c.a_term + dt * (w + delta));
                 // False for a NaN bound: then the closed form decides.
                 let bound_decides = bound > slack;
-                if !bound_decides && candidate3_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, c.d_min) {
+                if !bound_decides
+                    && (candidate3_quickly_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, [w, line_miss, tau], slack)
+                        || candidate3_violated(c.p, c.v, c.vhat, c.len, dt, c.a_term, c.d_min))
+                {
                     verdicts[c.survivor as usize] |= verdict_bit(k, C3);
                 }
                 need &= need - 1;
@@ -888,17 +893,7 @@ fn candidate3_margins(
     d_min: f64,
     mut visit: impl FnMut(f64) -> bool,
 ) {
-    let margin_at = |t: f64| {
-        let t = t.clamp(0.0, len);
-        let q = [p[0] + v[0] * t, p[1] + v[1] * t];
-        let d2 = q[0] * q[0] + q[1] * q[1];
-        let s = if d2 > 0.0 {
-            -(q[0] * vhat[0] + q[1] * vhat[1]) / libm::sqrt(d2)
-        } else {
-            libm::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1])
-        };
-        libm::sqrt(d2) - (a + (if s > 0.0 { s } else { 0.0 }) * dt)
-    };
+    let margin_at = |t: f64| candidate3_margin_at(p, v, vhat, len, dt, a, t);
     if visit(d_min - a) {
         return;
     }
@@ -936,6 +931,72 @@ fn candidate3_margins(
         return;
     }
     visit(margin_at(len));
+}
+
+/// Candidate 3's margin `d(t) − a − Δt·max(0, s(t))` at instant `t`
+/// (clipped into `[0, len]`), as [`candidate3_min_margin`] evaluates it.
+#[inline(always)]
+fn candidate3_margin_at(p: [f64; 2], v: [f64; 2], vhat: [f64; 2], len: f64, dt: f64, a: f64, t: f64) -> f64 {
+    let t = t.clamp(0.0, len);
+    let q = [p[0] + v[0] * t, p[1] + v[1] * t];
+    let d2 = q[0] * q[0] + q[1] * q[1];
+    let s = if d2 > 0.0 {
+        -(q[0] * vhat[0] + q[1] * vhat[1]) / libm::sqrt(d2)
+    } else {
+        libm::sqrt(vhat[0] * vhat[0] + vhat[1] * vhat[1])
+    };
+    libm::sqrt(d2) - (a + (if s > 0.0 { s } else { 0.0 }) * dt)
+}
+
+/// True when the margin at one instant, the minimiser of the ideal problem
+/// (`Δv̂ = v`: the paper's `u³ + m²u − k·m² = 0`, solved approximately), is
+/// below `−slack`. The minimum is at most any instant's margin, and the
+/// closed form finds the minimum (its test: never above dense time
+/// stepping), so then [`candidate3_violated`] is true as well; this decides
+/// most violations with one margin evaluation instead of the cubic's
+/// candidates. `track` is `[|v|, m, τ]` (speed, line miss distance, unclipped
+/// CPA time). False (undecided) otherwise.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn candidate3_quickly_violated(
+    p: [f64; 2],
+    v: [f64; 2],
+    vhat: [f64; 2],
+    len: f64,
+    dt: f64,
+    a: f64,
+    track: [f64; 3],
+    slack: f64,
+) -> bool {
+    let [w, m, tau] = track;
+    if !(w > 0.0 && m > 0.0) {
+        return false;
+    }
+    let u = m * approximate_root(dt * w / m);
+    candidate3_margin_at(p, v, vhat, len, dt, a, tau - u / w) < -slack
+}
+
+/// `s` with `s³ + s ≈ κ` (to about 10⁻⁶ relative): four Newton steps from
+/// `κ/(1 + κ²)` (below 1) or `∛κ − 1/(3∛κ)` with a bit-level cube root (above). Only ever used to pick an
+/// instant; any error only makes that instant's margin larger.
+#[inline]
+fn approximate_root(kappa: f64) -> f64 {
+    if !(kappa > 0.0 && kappa < 1e100) {
+        return 0.0;
+    }
+    let mut s = if kappa < 1.0 {
+        kappa / (1.0 + kappa * kappa)
+    } else {
+        // The exponent divided by three: within about 5 % of ∛κ; then the
+        // root's expansion for large κ, `∛κ − 1/(3∛κ)`.
+        let hi = (kappa.to_bits() >> 32) as u32;
+        let c = f64::from_bits(u64::from(hi / 3 + 715_094_163) << 32);
+        c - 1.0 / (3.0 * c)
+    };
+    for _ in 0..4 {
+        s -= (s * s * s + s - kappa) / (3.0 * s * s + 1.0);
+    }
+    s
 }
 
 /// A lower bound of [`candidate3_min_margin`] without the cubic, from the
@@ -1193,6 +1254,33 @@ mod tests {
             let delta = libm::hypot(vhat[0] - v[0], vhat[1] - v[1]);
             let bound = candidate3_lower_bound(line_miss, w, delta, dt, a, d_min);
             prop_assert!(bound <= margin + 1e-9 * (1.0 + margin.abs()), "bound {} margin {}", bound, margin);
+        }
+
+        /// The quick test never claims a violation the closed form does not
+        /// find; and the approximate root solves the cubic closely.
+        #[test]
+        fn quick_violation_implies_the_closed_form(
+            p in prop::array::uniform2(-800.0..800.0f64),
+            v in prop::array::uniform2(-60.0..60.0f64),
+            err in prop::array::uniform2(-1.0..1.0f64),
+            scale in prop_oneof![Just(0.0), Just(0.3), Just(30.0)],
+            len in 1.0..200.0f64,
+            dt in 0.01..5.0f64,
+            a in 0.0..20.0f64,
+        ) {
+            let vhat = [v[0] + scale * err[0], v[1] + scale * err[1]];
+            let w2 = v[0] * v[0] + v[1] * v[1];
+            let w = w2.sqrt();
+            let tau = if w2 > 0.0 { -(p[0] * v[0] + p[1] * v[1]) / w2 } else { 0.0 };
+            let tc = tau.clamp(0.0, len);
+            let d_min = libm::hypot(p[0] + v[0] * tc, p[1] + v[1] * tc);
+            let m = if w > 0.0 { (p[0] * v[1] - p[1] * v[0]).abs() / w } else { d_min };
+            if candidate3_quickly_violated(p, v, vhat, len, dt, a, [w, m, tau], 1e-6) {
+                prop_assert!(candidate3_min_margin(p, v, vhat, len, dt, a, d_min) < 0.0);
+            }
+            let kappa = if m > 0.0 { dt * w / m } else { 0.0 };
+            let s = approximate_root(kappa);
+            prop_assert!((s * s * s + s - kappa).abs() <= 1e-6 * (1.0 + kappa), "κ {} s {}", kappa, s);
         }
 
         /// Without quantisation (Δv̂ = Δv) the closed form is the library's
