@@ -140,10 +140,11 @@ struct PhysicalLocation {
     ts_accuracy: TimestampAccuracy,
 }
 
-/// Every field of a Location as a receiver reads it: physical values
-/// (`None`: the field's "unknown") and the enumeration codes.
+/// Every field of a Location as a receiver reads it through the per-field
+/// accessors: physical values (`None`: the field's "unknown") and the
+/// enumeration codes ([`ridx::LocationValues`] by the accessors).
 #[allow(dead_code)] // read through black_box only
-struct LocationValues {
+struct AccessorValues {
     status: u8,
     height_type: u8,
     direction_degrees: Option<f32>,
@@ -186,10 +187,11 @@ fn encode_from_physical_values(p: &PhysicalLocation) -> Result<Bytes, EncodeErro
         .encode())
 }
 
-/// Every field of a decoded Location as a physical value or a code.
+/// Every field of a decoded Location as a physical value or a code, one
+/// accessor per field.
 #[inline(always)]
-fn physical_values(m: &Location) -> LocationValues {
-    LocationValues {
+fn physical_values_by_accessor(m: &Location) -> AccessorValues {
+    AccessorValues {
         status: m.status().code(),
         height_type: m.height_type().code(),
         direction_degrees: m.direction().degrees(),
@@ -242,7 +244,10 @@ fn location_physical(c: &mut Criterion) {
         b.iter(|| keep(encode_from_physical_values(black_box(&physical))))
     });
     group.bench_function("decode_to_physical_values", |b| {
-        b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| physical_values(&m))))
+        b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| m.values())))
+    });
+    group.bench_function("decode_to_physical_values_by_accessor", |b| {
+        b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| physical_values_by_accessor(&m))))
     });
     group.bench_function("decode_lazy (bytes checked, values deferred)", |b| {
         b.iter(|| keep(Location::decode(black_box(&bytes))))
@@ -266,7 +271,7 @@ fn pack9_every_message(c: &mut Criterion) {
             let Ok(pack) = MessagePack::decode(black_box(&bytes), PackMode::Lenient) else { return };
             for message in pack.messages() {
                 if let Message::Location(location) = &message {
-                    keep(physical_values(location));
+                    keep(location.values());
                 }
                 keep(message);
             }

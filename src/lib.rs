@@ -58,7 +58,7 @@ pub use auth::{AuthPage, Authentication, FirstPageHeader};
 pub use basic_id::{BasicId, UasId};
 pub use enums::*;
 pub use error::{DecodeError, EncodeError, ExtensionRule, PackError};
-pub use location::{Location, LocationReserved};
+pub use location::{Location, LocationReserved, LocationValues};
 pub use message::{Message, MessageType, Payload, ReservedMessage, decode};
 pub use operator_id::OperatorId;
 pub use pack::{MessagePack, PackMode, PackNotice};

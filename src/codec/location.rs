@@ -271,6 +271,99 @@ impl Location {
     }
 }
 
+/// Every field of a Location as a receiver reads it: the physical values
+/// (`None` for a field's "unknown" sentinel, as the per-field accessors say
+/// it) and the enumeration codes, computed at once by [`Location::values`].
+///
+/// Each value is bit for bit the one its accessor gives (and the reference's
+/// `decodeLocationMessage`): latitude and longitude `raw / 1e7` in binary64,
+/// everything else in binary32.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LocationValues {
+    /// Degrees ([`Location::latitude`]).
+    pub latitude: f64,
+    /// Degrees ([`Location::longitude`]).
+    pub longitude: f64,
+    /// Degrees, or `None` when unknown ([`Direction::degrees`]).
+    pub direction: Option<f32>,
+    /// m/s, or `None` when unknown ([`HorizontalSpeed::metres_per_second`]).
+    pub speed_horizontal: Option<f32>,
+    /// m/s, up positive, or `None` when unknown ([`VerticalSpeed::metres_per_second`]).
+    pub speed_vertical: Option<f32>,
+    /// Metres, or `None` when unknown ([`crate::Altitude::metres`]).
+    pub altitude_baro: Option<f32>,
+    /// Metres, or `None` when unknown.
+    pub altitude_geo: Option<f32>,
+    /// Metres, or `None` when unknown.
+    pub height: Option<f32>,
+    /// Seconds after the hour, or `None` when unknown ([`TenthsAfterHour::seconds`]).
+    pub timestamp: Option<f32>,
+    /// Operational status.
+    pub status: Status,
+    /// What `height` is measured from.
+    pub height_type: HeightType,
+    /// Horizontal accuracy class.
+    pub horiz_accuracy: HorizontalAccuracy,
+    /// Geodetic altitude accuracy class.
+    pub vert_accuracy: VerticalAccuracy,
+    /// Barometric altitude accuracy class.
+    pub baro_accuracy: VerticalAccuracy,
+    /// Speed accuracy class.
+    pub speed_accuracy: SpeedAccuracy,
+    /// Timestamp accuracy class.
+    pub ts_accuracy: TimestampAccuracy,
+}
+
+impl Location {
+    /// Every field as a physical value or a code, in one pass over the bytes
+    /// (what `decodeLocationMessage` fills in): the same values as the
+    /// per-field accessors, without building each unit type on the way.
+    ///
+    /// ```
+    /// use ridx::*;
+    ///
+    /// let location = Location::default()
+    ///     .with_altitude_geo(Altitude::from_metres("altitude_geo", 120.0)?)
+    ///     .with_direction(Direction::from_degrees(271.0)?);
+    /// let values = location.values();
+    /// assert_eq!(values.altitude_geo, Some(120.0));
+    /// assert_eq!(values.direction, Some(271.0));
+    /// assert_eq!(values.altitude_baro, None); // raw 0 is "unknown"
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[inline]
+    pub fn values(&self) -> LocationValues {
+        let b = &self.0;
+        // Byte by byte, as the accessors read: a message just copied into
+        // place (a decode's result) is then read back without the wider
+        // loads that straddle its stores (a version reading four u64 words
+        // ran 2× slower for that store-forwarding stall, and a pack's
+        // message loop 1.5×).
+        // Direction as raw + 180·W in integers: "unknown" (361) is one test.
+        let direction = u16::from(get_u8(b, field::DIRECTION)) + 180 * u16::from(get_flag(b, field::EW_DIRECTION));
+        let vertical = get_u8(b, field::SPEED_VERTICAL) as i8;
+        let altitude = |f: FieldSpec| crate::Altitude::from_raw(get_u16(b, f)).metres();
+        LocationValues {
+            latitude: self.latitude().degrees(),
+            longitude: self.longitude().degrees(),
+            direction: (direction != 361).then_some(direction as f32),
+            speed_horizontal: self.speed_horizontal().metres_per_second(),
+            speed_vertical: (vertical != VerticalSpeed::UNKNOWN.raw()).then_some(vertical as f32 * 0.5),
+            altitude_baro: altitude(field::ALTITUDE_BARO),
+            altitude_geo: altitude(field::ALTITUDE_GEO),
+            height: altitude(field::HEIGHT),
+            timestamp: self.timestamp().seconds(),
+            status: self.status(),
+            height_type: self.height_type(),
+            horiz_accuracy: self.horiz_accuracy(),
+            vert_accuracy: self.vert_accuracy(),
+            baro_accuracy: self.baro_accuracy(),
+            speed_accuracy: self.speed_accuracy(),
+            ts_accuracy: self.ts_accuracy(),
+        }
+    }
+}
+
 impl core::fmt::Debug for Location {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Location")
@@ -345,6 +438,31 @@ mod tests {
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
             b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
             prop_assert_eq!(Location::decode(&b).unwrap().encode(), b);
+        }
+
+        /// `values()` is the per-field accessors, bit for bit.
+        #[test]
+        fn values_are_the_accessors(b in proptest::array::uniform25(any::<u8>())) {
+            let m = location(b);
+            let v = m.values();
+            let bits = |x: Option<f32>| x.map(f32::to_bits);
+            prop_assert_eq!(v.latitude.to_bits(), m.latitude().degrees().to_bits());
+            prop_assert_eq!(v.longitude.to_bits(), m.longitude().degrees().to_bits());
+            prop_assert_eq!(bits(v.direction), bits(m.direction().degrees()));
+            prop_assert_eq!(bits(v.speed_horizontal), bits(m.speed_horizontal().metres_per_second()));
+            prop_assert_eq!(bits(v.speed_vertical), bits(m.speed_vertical().metres_per_second()));
+            prop_assert_eq!(bits(v.altitude_baro), bits(m.altitude_baro().metres()));
+            prop_assert_eq!(bits(v.altitude_geo), bits(m.altitude_geo().metres()));
+            prop_assert_eq!(bits(v.height), bits(m.height().metres()));
+            prop_assert_eq!(bits(v.timestamp), bits(m.timestamp().seconds()));
+            prop_assert_eq!(
+                (v.status, v.height_type, v.horiz_accuracy, v.vert_accuracy),
+                (m.status(), m.height_type(), m.horiz_accuracy(), m.vert_accuracy())
+            );
+            prop_assert_eq!(
+                (v.baro_accuracy, v.speed_accuracy, v.ts_accuracy),
+                (m.baro_accuracy(), m.speed_accuracy(), m.ts_accuracy())
+            );
         }
 
         /// Each setter writes its field's bits (the field table's) and no others.

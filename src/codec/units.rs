@@ -354,13 +354,25 @@ impl HorizontalSpeed {
     /// m/s, or `None` when unknown.
     #[inline]
     pub fn metres_per_second(self) -> Option<f32> {
-        if self == Self::UNKNOWN { None } else { Some(self.wire_metres_per_second()) }
+        // One test of the raw byte and the bit together, no branch on either.
+        let unknown = (self.raw == Self::UNKNOWN.raw) & self.multiplier;
+        (!unknown).then_some(self.wire_metres_per_second())
     }
 
     /// m/s including the sentinel (255 when unknown), as `decodeSpeedHorizontal`.
     #[inline]
     pub fn wire_metres_per_second(self) -> f32 {
-        if self.multiplier { self.raw as f32 * 0.75 + 255.0 * 0.25 } else { self.raw as f32 * 0.25 }
+        // Both branches of the reference as one: `raw·0.25 + 0` is `raw·0.25`
+        // exactly (a non-negative binary32 plus +0 is itself), so a selected
+        // scale and offset give its binary32 results without a branch.
+        let (scale, offset) = Self::scale_and_offset(self.multiplier);
+        self.raw as f32 * scale + offset
+    }
+
+    /// m/s = raw·scale + offset, by the multiplier bit.
+    #[inline(always)]
+    pub(crate) const fn scale_and_offset(multiplier: bool) -> (f32, f32) {
+        if multiplier { (0.75, 255.0 * 0.25) } else { (0.25, 0.0) }
     }
 }
 
@@ -469,7 +481,15 @@ impl Direction {
     /// as they are, as the reference does.
     #[inline]
     pub fn degrees(self) -> Option<f32> {
-        if self == Self::UNKNOWN { None } else { Some(self.wire_degrees()) }
+        // 361 is raw 181 with the W bit and nothing else: one integer test.
+        let degrees = self.wire_integer_degrees();
+        (degrees != 361).then_some(degrees as f32)
+    }
+
+    /// raw + 180·W.
+    #[inline(always)]
+    const fn wire_integer_degrees(self) -> u16 {
+        self.raw as u16 + 180 * self.west as u16
     }
 
     /// Degrees including the sentinel.
@@ -477,7 +497,7 @@ impl Direction {
     pub fn wire_degrees(self) -> f32 {
         // raw + 180·W in integers, then one conversion: the same binary32 as
         // the reference's float addition (both are exact below 2^24).
-        (u16::from(self.raw) + 180 * u16::from(self.west)) as f32
+        self.wire_integer_degrees() as f32
     }
 }
 
