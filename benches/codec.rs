@@ -24,8 +24,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ridx::wire::Bytes;
 use ridx::{
     Altitude, Angle, Authentication, BasicId, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed,
-    Location, LocationReserved, Message, MessagePack, OperatorId, PackMode, SelfId, SpeedAccuracy, Status, System,
-    TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+    Location, LocationReserved, Message, MessagePack, OperatorId, PackMode, PackView, SelfId, SpeedAccuracy, Status,
+    System, TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
 };
 
 /// Materialises `value` in memory and hands it to `black_box` by reference.
@@ -266,7 +266,20 @@ fn location_physical(c: &mut Criterion) {
 fn pack9_every_message(c: &mut Criterion) {
     let bytes = unhex(PACK_9);
     let mut group = c.benchmark_group("pack9");
+    // In place (`PackView`, what a receiver reading each frame once wants).
     group.bench_function("decode_every_message_and_location_values", |b| {
+        b.iter(|| {
+            let Ok(pack) = PackView::decode(black_box(&bytes), PackMode::Lenient) else { return };
+            for message in pack.messages() {
+                if let Message::Location(location) = &message {
+                    keep(location.values());
+                }
+                keep(message);
+            }
+        })
+    });
+    // The same into an owned `MessagePack` (the slots copied out of the input).
+    group.bench_function("decode_owned_every_message_and_location_values", |b| {
         b.iter(|| {
             let Ok(pack) = MessagePack::decode(black_box(&bytes), PackMode::Lenient) else { return };
             for message in pack.messages() {

@@ -61,7 +61,7 @@ pub use error::{DecodeError, EncodeError, ExtensionRule, PackError};
 pub use location::{Location, LocationReserved, LocationValues};
 pub use message::{Message, MessageType, Payload, ReservedMessage, decode};
 pub use operator_id::OperatorId;
-pub use pack::{MessagePack, PackMode, PackNotice};
+pub use pack::{MessagePack, PackMode, PackNotice, PackView};
 pub use self_id::SelfId;
 pub use system::{System, SystemReserved};
 pub use units::*;

@@ -362,7 +362,102 @@ impl core::fmt::Debug for MessagePack {
     }
 }
 
+/// A pack decoded in place: the header checked and every slot classified by
+/// its own decoding rules, as [`MessagePack::decode`] does, but the messages
+/// left in the input instead of copied into a value. What a receiver that
+/// reads each frame once wants: reading a message builds it from its slot's
+/// checked bytes, with no second check.
+///
+/// ```
+/// use ridx::{Location, Message, MessagePack, PackMode, PackView};
+///
+/// let location: Message = Location::default().into();
+/// let bytes = MessagePack::new(&[location])?.encode();
+/// let view = PackView::decode(bytes.as_bytes(), PackMode::Strict)?;
+/// assert_eq!(view.messages().collect::<Vec<_>>(), [location]);
+/// assert_eq!(view.to_pack(), MessagePack::decode(bytes.as_bytes(), PackMode::Strict)?);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct PackView<'a> {
+    header: Header,
+    kinds: [Option<Kind>; MAX_MESSAGES],
+    /// The whole slots held, `header.held` of them.
+    slots: &'a [Bytes],
+}
+
+impl<'a> PackView<'a> {
+    /// Decodes a pack in place: the rules, modes and notices of
+    /// [`MessagePack::decode`].
+    #[inline]
+    pub fn decode(bytes: &'a [u8], mode: PackMode) -> Result<Self, DecodeError> {
+        let mut kinds = [None; MAX_MESSAGES];
+        let (header, slots) = classify_slots(bytes, mode, &mut kinds)?;
+        Ok(Self { header, kinds, slots })
+    }
+
+    /// Protocol version nibble of the pack header.
+    pub fn protocol_version(&self) -> ProtocolVersion {
+        self.header.protocol_version
+    }
+
+    /// Number of message slots held ([`MessagePack::len`]).
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// True for a pack of no messages (only a lenient decoder produces one).
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+
+    /// The decoded messages, in order ([`MessagePack::messages`]).
+    #[inline]
+    pub fn messages(&self) -> impl DoubleEndedIterator<Item = Message> + '_ {
+        let slots = self.slots.iter().zip(&self.kinds);
+        slots.filter_map(|(bytes, kind)| Some(Message::from_checked((*kind)?, bytes)))
+    }
+
+    /// Every slot, in order ([`MessagePack::entries`]).
+    pub fn entries(&self) -> impl ExactSizeIterator<Item = PackEntry> + DoubleEndedIterator + 'a {
+        let kinds = self.kinds;
+        self.slots.iter().zip(kinds).map(|(bytes, kind)| match kind {
+            Some(kind) => PackEntry::Message(Message::from_checked(kind, bytes)),
+            // Only whole slots are held: every byte is present.
+            None => PackEntry::Undecodable { bytes: *bytes, present: MESSAGE_SIZE as u8 },
+        })
+    }
+
+    /// What the input's length said besides the messages ([`MessagePack::notice`]).
+    pub fn notice(&self) -> Option<PackNotice> {
+        self.owned_header().notice()
+    }
+
+    /// The owned pack ([`MessagePack::decode`] of the same bytes).
+    pub fn to_pack(&self) -> MessagePack {
+        let mut pack = self.owned_header();
+        pack.kinds = self.kinds;
+        for (slot, bytes) in pack.slots.iter_mut().zip(self.slots) {
+            *slot = *bytes;
+        }
+        pack
+    }
+
+    fn owned_header(&self) -> MessagePack {
+        MessagePack {
+            protocol_version: self.header.protocol_version,
+            len: self.header.held,
+            declared: self.header.declared,
+            present: self.header.present,
+            trailing: self.header.trailing,
+            ..MessagePack::EMPTY
+        }
+    }
+}
+
 /// What [`check_header`] found.
+#[derive(Debug, Clone, Copy)]
 struct Header {
     protocol_version: ProtocolVersion,
     /// Slots the header declares, 0–9.
@@ -413,7 +508,23 @@ fn check_header(bytes: &[u8], mode: PackMode) -> Result<Header, DecodeError> {
     })
 }
 
-/// The header's rules, then each slot's kind and bytes: the decoder of
+/// The header's rules, then each slot's kind: the whole slots the bytes
+/// hold (fewer than declared in lenient mode only; a message cut short is
+/// not one), left where they are.
+#[inline(always)]
+fn classify_slots<'a>(
+    bytes: &'a [u8],
+    mode: PackMode,
+    kinds: &mut [Option<Kind>; MAX_MESSAGES],
+) -> Result<(Header, &'a [Bytes]), DecodeError> {
+    let header = check_header(bytes, mode)?;
+    let (whole, _) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
+    let whole = &whole[..whole.len().min(usize::from(header.held))];
+    classify(whole, mode, kinds)?;
+    Ok((header, whole))
+}
+
+/// [`classify_slots`], then each slot's bytes copied: the decoder of
 /// [`MessagePack::decode`] and [`MessagePack::decode_into`], each of which
 /// gets its own copy, writing where its result lives.
 #[inline(always)]
@@ -423,12 +534,7 @@ fn decode_slots(
     kinds: &mut [Option<Kind>; MAX_MESSAGES],
     slots: &mut [Bytes; MAX_MESSAGES],
 ) -> Result<Header, DecodeError> {
-    let header = check_header(bytes, mode)?;
-    // The whole slots the bytes hold (fewer than declared in lenient mode
-    // only); a message cut short is not one.
-    let (whole, _) = bytes[field::MESSAGES..].as_chunks::<MESSAGE_SIZE>();
-    let whole = &whole[..whole.len().min(usize::from(header.held))];
-    classify(whole, mode, kinds)?;
+    let (header, whole) = classify_slots(bytes, mode, kinds)?;
     // Fixed-size copies rather than `copy_from_slice` of the used slots: the
     // firmware image (opt-level s) keeps that function's length-mismatch
     // panic out of line, and this links no panic at all. A full pack is one
@@ -696,6 +802,29 @@ mod tests {
     }
 
     proptest! {
+        /// The borrowed decode is the owned one.
+        #[test]
+        fn view_is_decode(bytes in proptest::collection::vec(any::<u8>(), 0..260), strict: bool, pack_header: bool) {
+            let mut bytes = bytes;
+            if pack_header && bytes.len() >= 3 {
+                bytes[0] = 0xF2;
+                bytes[1] = 25;
+                bytes[2] %= 10;
+            }
+            let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
+            match (PackView::decode(&bytes, mode), MessagePack::decode(&bytes, mode)) {
+                (Ok(view), Ok(pack)) => {
+                    prop_assert_eq!(view.len(), pack.len());
+                    prop_assert_eq!(view.notice(), pack.notice());
+                    prop_assert!(view.messages().eq(pack.messages()));
+                    prop_assert!(view.entries().eq(pack.entries()));
+                    prop_assert_eq!(view.to_pack(), pack);
+                }
+                (Err(a), Err(b)) => prop_assert_eq!(a, b),
+                (a, b) => prop_assert!(false, "view {:?} vs decode {:?}", a, b),
+            }
+        }
+
         /// The table that spares `classify` a call per slot is `Kind::of`
         /// for every type that is not looked at further.
         #[test]
