@@ -32,18 +32,15 @@ pub(crate) fn round_nonnegative_f32(x: f32) -> i32 {
 /// integer (ties to even, the FPU's default mode) in the low significand bits.
 const ROUNDING_F32: f32 = 8_388_608.0;
 
-/// `x + 1.5·2^23` lies in [2^23, 2^24), where the spacing is 1: the sum is
-/// `x` rounded to an integer (ties to even) and its bits minus the bits of
-/// 1.5·2^23 are that integer. `x − that integer` is exact, and is ±½ only at
-/// a tie; a tie rounded toward zero is moved one away from it. No
-/// float-to-integer conversion.
+/// Half away from zero is the sign of `x` times the magnitude rounded half
+/// up: [`round_nonnegative_f32_magic`] of |x| (|x| < 2^22 < 2^23), then the
+/// sign put back with two integer operations. No float-to-integer
+/// conversion, and one tie test instead of one per sign.
 #[inline(always)]
 fn round_f32_magic(x: f32) -> i32 {
-    const MAGIC: f32 = 1.5 * ROUNDING_F32;
-    let shifted = x + MAGIC;
-    let nearest_even = shifted.to_bits() as i32 - MAGIC.to_bits() as i32;
-    let remainder = x - (shifted - MAGIC);
-    nearest_even + (remainder == 0.5 && x > 0.0) as i32 - (remainder == -0.5 && x < 0.0) as i32
+    let magnitude = round_nonnegative_f32_magic(x.abs());
+    let negative = (x.to_bits() as i32) >> 31; // 0, or −1 for a negative x (−0 too: 0 either way)
+    (magnitude ^ negative) - negative
 }
 
 /// [`round_f32_magic`] for x in [0, 2^23): a tie is rounded down to even or already up.
@@ -81,15 +78,17 @@ pub(crate) fn round_f64(x: f64) -> i32 {
     if cfg!(target_arch = "arm") { round_f64_from_bits(x) } else { round_f64_magic(x) }
 }
 
-/// 1.5·2^52: `x + MAGIC` for |x| < 2^51 is `x` rounded to an integer (ties
-/// to even) in the low significand bits; then the tie moved away from zero.
+/// [`round_f32_magic`] in binary64: the magnitude rounded half up with the
+/// 2^52 add (|x| < 2^31 ≪ 2^52), then the sign put back.
 #[inline(always)]
 fn round_f64_magic(x: f64) -> i32 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    let shifted = x + MAGIC;
-    let nearest_even = (shifted.to_bits() as i64 - MAGIC.to_bits() as i64) as i32;
-    let remainder = x - (shifted - MAGIC);
-    nearest_even + (remainder == 0.5 && x > 0.0) as i32 - (remainder == -0.5 && x < 0.0) as i32
+    const MAGIC: f64 = 4_503_599_627_370_496.0; // 2^52
+    let magnitude = x.abs();
+    let shifted = magnitude + MAGIC;
+    let nearest_even = (shifted.to_bits() - MAGIC.to_bits()) as i32;
+    let magnitude = nearest_even + (magnitude - (shifted - MAGIC) == 0.5) as i32;
+    let negative = ((x.to_bits() as i64) >> 63) as i32;
+    (magnitude ^ negative) - negative
 }
 
 /// [`round_f64`] from the bits alone: integer shifts and one add, no floating
@@ -636,6 +635,24 @@ mod tests {
             assert_eq!(round(1.8e9), 1_800_000_000);
             assert_eq!(round(-1_799_999_999.5), -1_800_000_000);
             assert_eq!(round(f64::MIN_POSITIVE), 0);
+        }
+    }
+
+    /// The signed roundings against `round` at every half-integer of
+    /// magnitude below 2^20 and the two binary32 / binary64 neighbours on
+    /// each side (where a rounding can go wrong), both signs.
+    #[test]
+    fn signed_rounding_at_every_half_below_2_20() {
+        for n in 0..1i32 << 20 {
+            for sign in [1.0f32, -1.0] {
+                let half = sign * (n as f32 + 0.5);
+                for ulps in -2i32..=2 {
+                    let x = f32::from_bits((half.to_bits() as i32 + ulps) as u32);
+                    assert_eq!(round_f32_magic(x) as f32, x.round(), "{x:e}");
+                    let wide = f64::from_bits((f64::from(half).to_bits() as i64 + i64::from(ulps)) as u64);
+                    assert_eq!(round_f64_magic(wide) as f64, wide.round(), "{wide:e}");
+                }
+            }
         }
     }
 
