@@ -540,7 +540,11 @@ impl TenthsAfterHour {
     /// are returned as they are (`raw / 10`), as the reference does.
     #[inline]
     pub fn seconds(self) -> Option<f32> {
-        if self == Self::UNKNOWN { None } else { Some(tenths_to_seconds(self.0)) }
+        // Off Arm the reference's division itself: one `divss`, which runs
+        // beside the rest (on a Cortex-M4F a `vdiv.f32` is 14 cycles and
+        // the table form below is cheaper).
+        let seconds = if cfg!(target_arch = "arm") { tenths_to_seconds(self.0) } else { self.0 as f32 / 10.0 };
+        (self != Self::UNKNOWN).then_some(seconds)
     }
 }
 
@@ -656,11 +660,15 @@ mod tests {
         }
     }
 
-    /// The reference's `decodeTimeStamp` division, for every raw value.
+    /// The reference's `decodeTimeStamp` division, for every raw value: the
+    /// table form (Arm) and `seconds` (the division itself elsewhere).
     #[test]
     fn tenths_are_the_division_for_every_u16() {
         for raw in 0..=u16::MAX {
-            assert_eq!(tenths_to_seconds(raw).to_bits(), (raw as f32 / 10.0).to_bits(), "raw {raw}");
+            let division = raw as f32 / 10.0;
+            assert_eq!(tenths_to_seconds(raw).to_bits(), division.to_bits(), "raw {raw}");
+            let seconds = TenthsAfterHour::from_raw(raw).seconds();
+            assert_eq!(seconds.map(f32::to_bits), (raw != 0xFFFF).then_some(division.to_bits()), "raw {raw}");
         }
     }
 
