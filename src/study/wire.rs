@@ -187,6 +187,12 @@ impl Default for DirectionTable {
     }
 }
 
+/// The process's one [`DirectionTable`], computed on first use.
+pub fn direction_table() -> &'static DirectionTable {
+    static TABLE: std::sync::OnceLock<DirectionTable> = std::sync::OnceLock::new();
+    TABLE.get_or_init(DirectionTable::new)
+}
+
 /// [`receive`], the velocity from `table` when given.
 #[inline]
 pub fn receive_with(
