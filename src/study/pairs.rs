@@ -199,14 +199,10 @@ struct ExactTrack {
 /// A batch's aircraft, resolved once, as columns.
 #[derive(Debug, Default, Clone)]
 pub struct Fleet {
-    // Pre-filter columns: position extrapolated to t = 0, velocity, airborne
-    // interval, reach.
+    // Pre-filter columns: position extrapolated to t = 0, and the reach
+    // (velocity and airborne interval are the exact record's).
     x0: Vec<f64>,
     y0: Vec<f64>,
-    vx: Vec<f64>,
-    vy: Vec<f64>,
-    t_start: Vec<f64>,
-    t_end: Vec<f64>,
     reach: Vec<f64>,
     // The same columns in f32 for the pre-filter (four lanes under SSE2),
     // the reach widened by the rounding bound of [`Fleet::prefilter_row`].
@@ -314,10 +310,6 @@ impl Fleet {
             let reach = (base + dt_max * speed.max(c3_speed)) * (1.0 + REACH_RELATIVE_SLACK) + REACH_ABSOLUTE_SLACK;
             self.x0.push(f.start[0] - f.velocity[0] * f.takeoff_s);
             self.y0.push(f.start[1] - f.velocity[1] * f.takeoff_s);
-            self.vx.push(f.velocity[0]);
-            self.vy.push(f.velocity[1]);
-            self.t_start.push(f.takeoff_s);
-            self.t_end.push(f.landing_s());
             self.reach.push(reach);
             self.exact.push(ExactTrack {
                 start: f.start,
@@ -350,11 +342,11 @@ impl Fleet {
         west.clear();
         east.clear();
         for i in 0..n {
-            let x_start = self.x0[i] + self.vx[i] * self.t_start[i];
-            let x_end = self.x0[i] + self.vx[i] * self.t_end[i];
+            let e = &self.exact[i];
+            let x_start = self.x0[i] + e.velocity[0] * e.t_start;
+            let x_end = self.x0[i] + e.velocity[0] * e.t_end;
             let slack = SWEEP_RELATIVE_SLACK
-                * (libm::fabs(self.x0[i])
-                    + libm::fabs(self.vx[i]) * libm::fabs(self.t_start[i]).max(libm::fabs(self.t_end[i])))
+                * (libm::fabs(self.x0[i]) + libm::fabs(e.velocity[0]) * libm::fabs(e.t_start).max(libm::fabs(e.t_end)))
                 + REACH_ABSOLUTE_SLACK;
             let widen = self.reach[i] + slack;
             let (lo, hi) = (x_start.min(x_end) - widen, x_start.max(x_end) + widen);
@@ -392,21 +384,22 @@ impl Fleet {
         let mut k_max = 0.0f64;
         for i in 0..n {
             x_max = x_max.max(libm::fabs(self.x0[i])).max(libm::fabs(self.y0[i]));
-            let t = libm::fabs(self.t_start[i]).max(libm::fabs(self.t_end[i]));
-            k_max = k_max.max((libm::fabs(self.vx[i]) + libm::fabs(self.vy[i])) * t);
+            let e = &self.exact[i];
+            let t = libm::fabs(e.t_start).max(libm::fabs(e.t_end));
+            k_max = k_max.max((libm::fabs(e.velocity[0]) + libm::fabs(e.velocity[1])) * t);
         }
         let delta = PREFILTER_F32_SLACK_ULPS * F32_UNIT_ROUNDOFF * (x_max + k_max) + REACH_ABSOLUTE_SLACK;
-        let order = &self.order;
-        let f32_of = |v: &[f64], out: &mut Vec<f32>| {
+        fn f32_of(order: &[u32], column: impl Fn(usize) -> f64, out: &mut Vec<f32>) {
             out.clear();
-            out.extend(order.iter().map(|&i| v[i as usize] as f32));
-        };
-        f32_of(&self.x0, &mut self.x0_f32);
-        f32_of(&self.y0, &mut self.y0_f32);
-        f32_of(&self.vx, &mut self.vx_f32);
-        f32_of(&self.vy, &mut self.vy_f32);
-        f32_of(&self.t_start, &mut self.t_start_f32);
-        f32_of(&self.t_end, &mut self.t_end_f32);
+            out.extend(order.iter().map(|&i| column(i as usize) as f32));
+        }
+        let (order, exact) = (&self.order, &self.exact);
+        f32_of(order, |i| self.x0[i], &mut self.x0_f32);
+        f32_of(order, |i| self.y0[i], &mut self.y0_f32);
+        f32_of(order, |i| exact[i].velocity[0], &mut self.vx_f32);
+        f32_of(order, |i| exact[i].velocity[1], &mut self.vy_f32);
+        f32_of(order, |i| exact[i].t_start, &mut self.t_start_f32);
+        f32_of(order, |i| exact[i].t_end, &mut self.t_end_f32);
         self.reach_f32.clear();
         // A reach that is NaN or too large for f32 becomes +∞ (or NaN): `≤`
         // with NaN rejects, so a NaN reach is made +∞ to keep the pair.
@@ -418,7 +411,7 @@ impl Fleet {
     }
 
     fn clear(&mut self) {
-        for v in [&mut self.x0, &mut self.y0, &mut self.vx, &mut self.vy, &mut self.t_start, &mut self.t_end] {
+        for v in [&mut self.x0, &mut self.y0] {
             v.clear();
         }
         self.reach.clear();
@@ -1073,15 +1066,19 @@ mod tests {
                 let (i, j) = (m, m + 1);
                 // The exact CPA in f64 (the f64 pre-filter's formula).
                 let p = [fleet.x0[j] - fleet.x0[i], fleet.y0[j] - fleet.y0[i]];
-                let w = [fleet.vx[j] - fleet.vx[i], fleet.vy[j] - fleet.vy[i]];
-                let t0 = fleet.t_start[i].max(fleet.t_start[j]);
-                let t1 = fleet.t_end[i].min(fleet.t_end[j]);
+                let (vi, vj) = (fleet.exact[i].velocity, fleet.exact[j].velocity);
+                let w = [vj[0] - vi[0], vj[1] - vi[1]];
+                let t0 = fleet.exact[i].t_start.max(fleet.exact[j].t_start);
+                let t1 = fleet.exact[i].t_end.min(fleet.exact[j].t_end);
                 if t0 > t1 {
                     // Make them share time: j takes off with i.
-                    fleet.t_start[j] = fleet.t_start[i];
-                    fleet.t_end[j] = fleet.t_end[i];
+                    fleet.exact[j].t_start = fleet.exact[i].t_start;
+                    fleet.exact[j].t_end = fleet.exact[i].t_end;
                 }
-                let (t0, t1) = (fleet.t_start[i].max(fleet.t_start[j]), fleet.t_end[i].min(fleet.t_end[j]));
+                let (t0, t1) = (
+                    fleet.exact[i].t_start.max(fleet.exact[j].t_start),
+                    fleet.exact[i].t_end.min(fleet.exact[j].t_end),
+                );
                 let w2 = w[0] * w[0] + w[1] * w[1];
                 let t = if w2 > 0.0 { (-(p[0] * w[0] + p[1] * w[1]) / w2).clamp(t0, t1) } else { t0 };
                 let q = [p[0] + w[0] * t, p[1] + w[1] * t];
