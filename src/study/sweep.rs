@@ -12,7 +12,7 @@ use rayon::prelude::*;
 use super::model::{AREA_KM2, FleetModel, Flight, Stream, Takeoff, batch_flights, batch_rng, duration_ns, uniform};
 use super::pairs::{Fleet, MAX_INTERVALS, PROFILES, verdict_bit};
 use super::stats::poisson_ci95;
-use super::wire::{ErrorModel, WireError, aircraft_state_with, direction_table, wire_interval_s};
+use super::wire::{ErrorModel, WireError, aircraft_state, wire_interval_s};
 use crate::evaluation::{AircraftState, Parameters, Profile, Source, pair_radius};
 
 /// Largest number of aircraft in one batch (λ = 10 000 per km²): bounds the
@@ -283,7 +283,7 @@ fn prepare(config: &StudyConfig, n: usize, batch: u64, scratch: &mut Scratch) ->
     scratch.states.clear();
     let dt0 = config.intervals_s[0];
     for (i, f) in scratch.flights.iter().enumerate() {
-        let s = aircraft_state_with(f, config.error, config.sigma_m, dt0, config.quantise, Some(direction_table()))
+        let s = aircraft_state(f, config.error, config.sigma_m, dt0, config.quantise)
             .map_err(|error| StudyError::Wire { batch, aircraft: i, error })?;
         scratch.states.push(s);
     }

@@ -148,21 +148,15 @@ pub fn over_the_air(location: &Location, extension: &Extension) -> Result<(Locat
 /// construction: the extension names the Location's timestamp). Position is
 /// left at the origin: the study takes positions from the true track. The
 /// interval is set by the caller per Δt.
-#[inline]
-pub fn receive(location: &Location, extension: &Extension, model: ErrorModel) -> AircraftState {
-    receive_with(location, extension, model, None)
-}
-
 /// `sin` and `cos` of every whole degree 0–360, as
 /// [`Velocity::from_speed_direction`] computes them: the Location carries
 /// whole degrees, so a sweep computes the 361 pairs once instead of one
 /// `sincos` per aircraft.
 #[derive(Debug, Clone)]
-pub struct DirectionTable([(f64, f64); 361]);
+struct DirectionTable([(f64, f64); 361]);
 
 impl DirectionTable {
-    /// The table.
-    pub fn new() -> Self {
+    fn new() -> Self {
         Self(core::array::from_fn(|d| libm::sincos((d as f64).to_radians())))
     }
 
@@ -170,7 +164,7 @@ impl DirectionTable {
     /// `Velocity::from_speed_direction`: from the table for a whole degree,
     /// computed otherwise.
     #[inline]
-    pub fn velocity(&self, speed_mps: f64, direction_deg: f64) -> Velocity {
+    fn velocity(&self, speed_mps: f64, direction_deg: f64) -> Velocity {
         let whole = direction_deg as usize;
         match self.0.get(whole) {
             Some(&(s, c)) if whole as f64 == direction_deg => {
@@ -181,26 +175,20 @@ impl DirectionTable {
     }
 }
 
-impl Default for DirectionTable {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 /// The process's one [`DirectionTable`], computed on first use.
-pub fn direction_table() -> &'static DirectionTable {
+fn direction_table() -> &'static DirectionTable {
     static TABLE: std::sync::OnceLock<DirectionTable> = std::sync::OnceLock::new();
     TABLE.get_or_init(DirectionTable::new)
 }
 
-/// [`receive`], the velocity from `table` when given.
+/// The evaluator's input from decoded messages (the study's pairing is by
+/// construction: the extension names the Location's timestamp). Position is
+/// left at the origin: the study takes positions from the true track. The
+/// interval is set by the caller per Δt. The velocity from the decoded speed
+/// and whole-degree direction is `Velocity::from_speed_direction`'s, from
+/// the process's table of the 361 degrees.
 #[inline]
-pub fn receive_with(
-    location: &Location,
-    extension: &Extension,
-    model: ErrorModel,
-    table: Option<&DirectionTable>,
-) -> AircraftState {
+pub fn receive(location: &Location, extension: &Extension, model: ErrorModel) -> AircraftState {
     let mut state = AircraftState::at(0.0, 0.0, Source::Truth);
     let speed = location.speed_horizontal().metres_per_second().map(f64::from);
     if let Some(v) = speed {
@@ -221,10 +209,7 @@ pub fn receive_with(
     }
     let direction = location.direction().degrees().filter(|d| *d <= 360.0);
     if let (true, Some(v), Some(d)) = (body.candidate.declares_track(), speed, direction) {
-        let v = match table {
-            Some(t) => t.velocity(v, f64::from(d)),
-            None => Velocity::from_speed_direction(v, f64::from(d)),
-        };
+        let v = direction_table().velocity(v, f64::from(d));
         state = state.with_velocity(v.east_mps, v.north_mps, Source::Location);
     }
     state
@@ -263,24 +248,10 @@ pub fn aircraft_state(
     interval_s: f64,
     quantise: bool,
 ) -> Result<AircraftState, WireError> {
-    aircraft_state_with(flight, model, sigma_m, interval_s, quantise, None)
-}
-
-/// [`aircraft_state`], the decoded velocity from `table` when given (the
-/// same bits).
-#[inline]
-pub fn aircraft_state_with(
-    flight: &Flight,
-    model: ErrorModel,
-    sigma_m: f64,
-    interval_s: f64,
-    quantise: bool,
-    table: Option<&DirectionTable>,
-) -> Result<AircraftState, WireError> {
     if quantise {
         let (location, extension) = broadcast(flight, model, sigma_m, interval_s)?;
         let (location, extension) = over_the_air(&location, &extension)?;
-        Ok(receive_with(&location, &extension, model, table))
+        Ok(receive(&location, &extension, model))
     } else {
         Ok(exact(flight, model, sigma_m))
     }
@@ -292,8 +263,8 @@ mod tests {
     use crate::study::model::{FleetModel, batch_flights};
 
     /// The table's velocities are `Velocity::from_speed_direction`'s, bit for
-    /// bit, for every whole degree and in between; and the states built with
-    /// it are the states built without.
+    /// bit, for every whole degree and in between; and a received state's
+    /// velocity is `from_speed_direction` of the decoded speed and direction.
     #[test]
     fn direction_table_is_from_speed_direction() {
         let table = DirectionTable::new();
@@ -307,10 +278,12 @@ mod tests {
         batch_flights(5, 500, 1, &FleetModel::default(), &mut f);
         for x in &f {
             for model in [ErrorModel::Realised, ErrorModel::Broadcast] {
-                assert_eq!(
-                    aircraft_state_with(x, model, 1.9, 0.1, true, Some(&table)).unwrap(),
-                    aircraft_state(x, model, 1.9, 0.1, true).unwrap()
-                );
+                let (location, extension) = broadcast(x, model, 1.9, 0.1).unwrap();
+                let (location, _) = over_the_air(&location, &extension).unwrap();
+                let speed = f64::from(location.speed_horizontal().metres_per_second().unwrap());
+                let direction = f64::from(location.direction().degrees().unwrap());
+                let received = aircraft_state(x, model, 1.9, 0.1, true).unwrap().velocity.unwrap().value;
+                assert_eq!(received, Velocity::from_speed_direction(speed, direction));
             }
         }
     }
