@@ -11,12 +11,16 @@
 //! distance at the CPA is within the sum of the two aircraft's **reaches**
 //! `h = max over profiles of (A/2 + L) + Δt_max·max(V, |v̂|)`, which bound every
 //! radius of every profile at every requested Δt from above (with slack for
-//! rounding). It runs over structure-of-arrays f32 columns (four lanes
-//! under SSE2, with a rounding slack proven conservative at
+//! rounding). A row visits only the aircraft whose swept x-interval, widened
+//! by the reaches, can overlap its own (`Fleet::build_sweep`: the batch sorted
+//! by west end). The pre-filter runs over structure-of-arrays f32 columns
+//! (four lanes under SSE2, with a rounding slack proven conservative at
 //! `Fleet::prefilter_row`) in a loop without branches that the compiler
 //! vectorises; the kept pairs of a row are gathered into a list and
-//! evaluated exactly in f64, Candidate 3's closed form only for the
-//! (pair, Δt) where neither bound decides it ([`Fleet::count_events`]).
+//! evaluated exactly in f64 ([`Fleet::count_events`]). Candidate 3 is decided
+//! by its bounds where they can (`d_min < a`; `d_min − a ≥ Δt·|Δv̂|`; the
+//! lower bound `candidate3_lower_bound`; one margin at the ideal problem's
+//! minimiser), and by the closed form where they cannot.
 //! [`Fleet::for_each_event_exhaustive`] evaluates every pair; tests hold both
 //! equal.
 
