@@ -23,9 +23,9 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ridx::wire::Bytes;
 use ridx::{
-    Altitude, Angle, Authentication, BasicId, Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed,
-    Location, LocationReserved, Message, MessagePack, OperatorId, PackMode, PackView, SelfId, SpeedAccuracy, Status,
-    System, TenthsAfterHour, TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+    Altitude, Angle, Authentication, BasicId, Direction, EncodeError, HorizontalSpeed, Location, LocationReserved,
+    LocationValues, Message, MessagePack, OperatorId, PackMode, PackView, SelfId, System, TenthsAfterHour,
+    VerticalSpeed,
 };
 
 /// Materialises `value` in memory and hands it to `black_box` by reference.
@@ -118,28 +118,6 @@ fn pack(c: &mut Criterion) {
     group.finish();
 }
 
-/// The physical values a transmitter holds (an `ODID_Location_data`): every
-/// field the nine unit constructors take, plus the enumeration codes.
-#[derive(Clone, Copy)]
-struct PhysicalLocation {
-    status: Status,
-    height_type: HeightType,
-    direction_degrees: f32,
-    speed_horizontal_mps: f32,
-    speed_vertical_mps: f32,
-    latitude_degrees: f64,
-    longitude_degrees: f64,
-    altitude_baro_m: f32,
-    altitude_geo_m: f32,
-    height_m: f32,
-    horiz_accuracy: HorizontalAccuracy,
-    vert_accuracy: VerticalAccuracy,
-    baro_accuracy: VerticalAccuracy,
-    speed_accuracy: SpeedAccuracy,
-    timestamp_s: f32,
-    ts_accuracy: TimestampAccuracy,
-}
-
 /// Every field of a Location as a receiver reads it through the per-field
 /// accessors: physical values (`None`: the field's "unknown") and the
 /// enumeration codes ([`ridx::LocationValues`] by the accessors).
@@ -163,26 +141,27 @@ struct AccessorValues {
     ts_accuracy: u8,
 }
 
-/// The work `encodeLocationMessage` does: every physical value range-checked
-/// and rounded by its unit constructor, then written into the 25 bytes.
+/// The work `encodeLocationMessage` does, field by field: every physical
+/// value range-checked and rounded by its unit constructor, then written by
+/// its setter.
 #[inline(always)]
-fn encode_from_physical_values(p: &PhysicalLocation) -> Result<Bytes, EncodeError> {
+fn encode_by_constructors(p: &LocationValues) -> Result<Bytes, EncodeError> {
     Ok(Location::default()
         .with_status(p.status)
         .with_height_type(p.height_type)
-        .with_direction(Direction::from_degrees(p.direction_degrees)?)
-        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(p.speed_horizontal_mps)?)
-        .with_speed_vertical(VerticalSpeed::from_metres_per_second(p.speed_vertical_mps)?)
-        .with_latitude(Angle::latitude("latitude", p.latitude_degrees)?)
-        .with_longitude(Angle::longitude("longitude", p.longitude_degrees)?)
-        .with_altitude_baro(Altitude::from_metres("altitude_baro", p.altitude_baro_m)?)
-        .with_altitude_geo(Altitude::from_metres("altitude_geo", p.altitude_geo_m)?)
-        .with_height(Altitude::from_metres("height", p.height_m)?)
+        .with_direction(Direction::from_degrees(p.direction.wire())?)
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(p.speed_horizontal.wire())?)
+        .with_speed_vertical(VerticalSpeed::from_metres_per_second(p.speed_vertical.wire())?)
+        .with_latitude(Angle::latitude("latitude", p.latitude)?)
+        .with_longitude(Angle::longitude("longitude", p.longitude)?)
+        .with_altitude_baro(Altitude::from_metres("altitude_baro", p.altitude_baro.wire())?)
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", p.altitude_geo.wire())?)
+        .with_height(Altitude::from_metres("height", p.height.wire())?)
         .with_horiz_accuracy(p.horiz_accuracy)
         .with_vert_accuracy(p.vert_accuracy)
         .with_baro_accuracy(p.baro_accuracy)
         .with_speed_accuracy(p.speed_accuracy)
-        .with_timestamp(TenthsAfterHour::from_seconds(p.timestamp_s)?)
+        .with_timestamp(TenthsAfterHour::from_seconds(p.timestamp.wire())?)
         .with_ts_accuracy(p.ts_accuracy)
         .encode())
 }
@@ -217,33 +196,21 @@ fn physical_values_by_accessor(m: &Location) -> AccessorValues {
 fn location_physical(c: &mut Criterion) {
     let bytes = message(LOCATION);
     let decoded = Location::decode(&bytes).expect("vector decodes");
-    let metres = |a: Altitude| a.metres().unwrap_or(-1000.0);
-    let physical = PhysicalLocation {
-        status: decoded.status(),
-        height_type: decoded.height_type(),
-        direction_degrees: decoded.direction().degrees().expect("known"),
-        speed_horizontal_mps: decoded.speed_horizontal().metres_per_second().expect("known"),
-        speed_vertical_mps: decoded.speed_vertical().metres_per_second().expect("known"),
-        latitude_degrees: decoded.latitude().degrees(),
-        longitude_degrees: decoded.longitude().degrees(),
-        altitude_baro_m: metres(decoded.altitude_baro()),
-        altitude_geo_m: metres(decoded.altitude_geo()),
-        height_m: metres(decoded.height()),
-        horiz_accuracy: decoded.horiz_accuracy(),
-        vert_accuracy: decoded.vert_accuracy(),
-        baro_accuracy: decoded.baro_accuracy(),
-        speed_accuracy: decoded.speed_accuracy(),
-        timestamp_s: decoded.timestamp().seconds().expect("known"),
-        ts_accuracy: decoded.ts_accuracy(),
-    };
-    let encoded = encode_from_physical_values(&physical).expect("in range");
+    // The physical values a transmitter holds (an `ODID_Location_data`).
+    let physical: LocationValues = decoded.values();
+    let encoded = Location::from_values(&physical).expect("in range").encode();
     let without_reserved = decoded.with_reserved(LocationReserved::default()).encode();
     assert_eq!(encoded, without_reserved, "the physical values re-encode to the vector's bytes");
+    assert_eq!(encode_by_constructors(&physical), Ok(encoded));
     let mut group = c.benchmark_group("location");
     group.bench_function("encode_from_physical_values", |b| {
-        b.iter(|| keep(encode_from_physical_values(black_box(&physical))))
+        b.iter(|| keep(Location::from_values(black_box(&physical))))
     });
-    group.bench_function("decode_to_physical_values", |b| {
+    group.bench_function("encode_from_physical_values_by_constructors", |b| {
+        b.iter(|| keep(encode_by_constructors(black_box(&physical))))
+    });
+    group.bench_function("decode_to_physical_values", |b| b.iter(|| keep(LocationValues::decode(black_box(&bytes)))));
+    group.bench_function("decode_to_physical_values_in_two_steps", |b| {
         b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| m.values())))
     });
     group.bench_function("decode_to_physical_values_by_accessor", |b| {

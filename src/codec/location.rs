@@ -22,10 +22,11 @@
 //! | 23 | 7–4 / 3–0 | reserved / `ts_accuracy` |
 //! | 24 | | reserved |
 
-use crate::wire::{Bytes, FieldSpec, get_bits, get_flag, get_u8, get_u16, put_bits, put_u8, put_u16};
+use crate::wire::{Bytes, FieldSpec, get_bits, get_flag, get_u8, get_u16, get_u32, put_bits, put_u8, put_u16};
 use crate::{
-    Direction, EncodeError, HeightType, HorizontalAccuracy, HorizontalSpeed, SpeedAccuracy, Status, TenthsAfterHour,
-    TimestampAccuracy, VerticalAccuracy, VerticalSpeed,
+    Altitude, AltitudeReading, Angle, Direction, DirectionReading, EncodeError, HeightType, HorizontalAccuracy,
+    HorizontalSpeed, HorizontalSpeedReading, SpeedAccuracy, Status, TenthsAfterHour, TimestampAccuracy,
+    TimestampReading, VerticalAccuracy, VerticalSpeed, VerticalSpeedReading,
 };
 
 /// Field table (see `spec/fields.csv`).
@@ -271,33 +272,50 @@ impl Location {
     }
 }
 
-/// Every field of a Location as a receiver reads it: the physical values
-/// (`None` for a field's "unknown" sentinel, as the per-field accessors say
-/// it) and the enumeration codes, computed at once by [`Location::values`].
+/// Every field of a Location in physical units and enumeration codes: what
+/// a receiver reads ([`Location::values`]) and what a transmitter holds
+/// ([`Location::from_values`]), the reference's `ODID_Location_data`.
 ///
-/// Each value is bit for bit the one its accessor gives (and the reference's
-/// `decodeLocationMessage`): latitude and longitude `raw / 1e7` in binary64,
-/// everything else in binary32.
+/// Each value is bit for bit the reference's `decodeLocationMessage`:
+/// latitude and longitude `raw / 1e7` in binary64, everything else in
+/// binary32, an unknown value as the field's sentinel ([`Reading`]).
+///
+/// ```
+/// use ridx::*;
+///
+/// let mut values = LocationValues::default(); // every field as an all-zero Location decodes
+/// values.latitude = 52.0116;
+/// values.longitude = 4.3571;
+/// values.direction = DirectionReading::new(271.0);
+/// values.speed_horizontal = HorizontalSpeedReading::new(12.5);
+/// values.altitude_geo = AltitudeReading::new(120.0);
+/// let location = Location::from_values(&values)?;
+/// let received = Location::decode(&location.encode())?.values();
+/// assert_eq!(received.direction.get(), Some(271.0));
+/// assert_eq!(received.altitude_baro.get(), None); // −1000 m: unknown
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
 pub struct LocationValues {
     /// Degrees ([`Location::latitude`]).
     pub latitude: f64,
     /// Degrees ([`Location::longitude`]).
     pub longitude: f64,
-    /// Degrees, or `None` when unknown ([`Direction::degrees`]).
-    pub direction: Option<f32>,
-    /// m/s, or `None` when unknown ([`HorizontalSpeed::metres_per_second`]).
-    pub speed_horizontal: Option<f32>,
-    /// m/s, up positive, or `None` when unknown ([`VerticalSpeed::metres_per_second`]).
-    pub speed_vertical: Option<f32>,
-    /// Metres, or `None` when unknown ([`crate::Altitude::metres`]).
-    pub altitude_baro: Option<f32>,
-    /// Metres, or `None` when unknown.
-    pub altitude_geo: Option<f32>,
-    /// Metres, or `None` when unknown.
-    pub height: Option<f32>,
-    /// Seconds after the hour, or `None` when unknown ([`TenthsAfterHour::seconds`]).
-    pub timestamp: Option<f32>,
+    /// Degrees ([`Direction::degrees`]).
+    pub direction: DirectionReading,
+    /// m/s ([`HorizontalSpeed::metres_per_second`]).
+    pub speed_horizontal: HorizontalSpeedReading,
+    /// m/s, up positive ([`VerticalSpeed::metres_per_second`]).
+    pub speed_vertical: VerticalSpeedReading,
+    /// Metres ([`crate::Altitude::metres`]).
+    pub altitude_baro: AltitudeReading,
+    /// Metres.
+    pub altitude_geo: AltitudeReading,
+    /// Metres.
+    pub height: AltitudeReading,
+    /// Seconds after the hour ([`TenthsAfterHour::seconds`]).
+    pub timestamp: TimestampReading,
     /// Operational status.
     pub status: Status,
     /// What `height` is measured from.
@@ -314,6 +332,14 @@ pub struct LocationValues {
     pub ts_accuracy: TimestampAccuracy,
 }
 
+impl Default for LocationValues {
+    /// The values of [`Location::EMPTY`] (every field zero on the wire):
+    /// 0 for the angles, speeds and timestamp, unknown altitudes.
+    fn default() -> Self {
+        Location::EMPTY.values()
+    }
+}
+
 impl Location {
     /// Every field as a physical value or a code, in one pass over the bytes
     /// (what `decodeLocationMessage` fills in): the same values as the
@@ -326,42 +352,165 @@ impl Location {
     ///     .with_altitude_geo(Altitude::from_metres("altitude_geo", 120.0)?)
     ///     .with_direction(Direction::from_degrees(271.0)?);
     /// let values = location.values();
-    /// assert_eq!(values.altitude_geo, Some(120.0));
-    /// assert_eq!(values.direction, Some(271.0));
-    /// assert_eq!(values.altitude_baro, None); // raw 0 is "unknown"
+    /// assert_eq!(values.altitude_geo.get(), Some(120.0));
+    /// assert_eq!(values.direction.get(), Some(271.0));
+    /// assert_eq!(values.altitude_baro.get(), None); // raw 0 is "unknown"
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     #[inline]
     pub fn values(&self) -> LocationValues {
-        let b = &self.0;
+        LocationValues::of(&self.0)
+    }
+
+    /// A Location from physical values and codes, with every range check
+    /// and the rounding of the unit constructors ([`Direction::from_degrees`],
+    /// [`Angle::latitude`], …): what `encodeLocationMessage` does. A field's
+    /// sentinel encodes as "unknown"; the reserved bits are zero.
+    ///
+    /// All nine values are checked first, with one branch for the lot; the
+    /// error, when there is one, is the constructors' for the first refused
+    /// field in wire order (direction, speeds, latitude, longitude,
+    /// altitudes, height, timestamp).
+    #[inline]
+    pub fn from_values(values: &LocationValues) -> Result<Self, EncodeError> {
+        let v = values;
+        let (direction, speed, vertical) = (v.direction.wire(), v.speed_horizontal.wire(), v.speed_vertical.wire());
+        let (baro, geo, height, seconds) =
+            (v.altitude_baro.wire(), v.altitude_geo.wire(), v.height.wire(), v.timestamp.wire());
+        // Inside every range: the fast path, a branch a bound, all taken
+        // the same way. Anything else (a sentinel, or a refusal) goes the
+        // constructors' way, out of line.
+        // Inside every range: the fast path, a branch a bound, all taken
+        // the same way. Anything else (a sentinel, or a refusal) goes the
+        // constructors' way, out of line.
+        let usual = Direction::RANGE.contains(&direction)
+            && HorizontalSpeed::RANGE.contains(&speed)
+            && VerticalSpeed::RANGE.contains(&vertical)
+            && Angle::encodable_latitude(v.latitude)
+            && Angle::encodable_longitude(v.longitude)
+            && Altitude::RANGE.contains(&baro)
+            && Altitude::RANGE.contains(&geo)
+            && Altitude::RANGE.contains(&height)
+            && TenthsAfterHour::RANGE.contains(&seconds);
+        if !usual {
+            return Self::from_unusual_values(v);
+        }
+        Ok(Self::EMPTY
+            .with_status(v.status)
+            .with_height_type(v.height_type)
+            .with_direction(Direction::from_in_range(direction))
+            .with_speed_horizontal(HorizontalSpeed::from_in_range(speed))
+            .with_speed_vertical(VerticalSpeed::from_in_range(vertical))
+            .with_latitude(Angle::from_in_range(v.latitude))
+            .with_longitude(Angle::from_in_range(v.longitude))
+            .with_altitude_baro(Altitude::from_in_range(baro))
+            .with_altitude_geo(Altitude::from_in_range(geo))
+            .with_height(Altitude::from_in_range(height))
+            .with_horiz_accuracy(v.horiz_accuracy)
+            .with_vert_accuracy(v.vert_accuracy)
+            .with_baro_accuracy(v.baro_accuracy)
+            .with_speed_accuracy(v.speed_accuracy)
+            .with_timestamp(TenthsAfterHour::from_in_range(seconds))
+            .with_ts_accuracy(v.ts_accuracy))
+    }
+
+    /// [`Location::from_values`] where a value is a sentinel or is refused:
+    /// the unit constructors and the setters, field by field.
+    #[cold]
+    #[inline(never)]
+    fn from_unusual_values(v: &LocationValues) -> Result<Self, EncodeError> {
+        Ok(Self::EMPTY
+            .with_status(v.status)
+            .with_height_type(v.height_type)
+            .with_direction(Direction::from_degrees(v.direction.wire())?)
+            .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(v.speed_horizontal.wire())?)
+            .with_speed_vertical(VerticalSpeed::from_metres_per_second(v.speed_vertical.wire())?)
+            .with_latitude(Angle::latitude("latitude", v.latitude)?)
+            .with_longitude(Angle::longitude("longitude", v.longitude)?)
+            .with_altitude_baro(Altitude::from_metres("altitude_baro", v.altitude_baro.wire())?)
+            .with_altitude_geo(Altitude::from_metres("altitude_geo", v.altitude_geo.wire())?)
+            .with_height(Altitude::from_metres("height", v.height.wire())?)
+            .with_horiz_accuracy(v.horiz_accuracy)
+            .with_vert_accuracy(v.vert_accuracy)
+            .with_baro_accuracy(v.baro_accuracy)
+            .with_speed_accuracy(v.speed_accuracy)
+            .with_timestamp(TenthsAfterHour::from_seconds(v.timestamp.wire())?)
+            .with_ts_accuracy(v.ts_accuracy))
+    }
+}
+
+impl LocationValues {
+    /// Decodes a Location straight to its values: [`Location::decode`] and
+    /// [`Location::values`] in one step, reading the input once.
+    ///
+    /// ```
+    /// use ridx::*;
+    ///
+    /// let bytes = Location::default().with_direction(Direction::from_degrees(90.0)?).encode();
+    /// assert_eq!(LocationValues::decode(&bytes)?.direction.get(), Some(90.0));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[inline]
+    pub fn decode(bytes: &Bytes) -> Result<Self, crate::DecodeError> {
+        let actual = get_bits(bytes, field::MESSAGE_TYPE);
+        if actual != MESSAGE_TYPE {
+            return Err(wrong_type(actual));
+        }
+        Ok(Self::of(bytes))
+    }
+
+    /// The values of a Location's bytes (its type nibble is not read).
+    #[inline(always)]
+    fn of(b: &Bytes) -> Self {
         // Byte by byte, as the accessors read: a message just copied into
         // place (a decode's result) is then read back without the wider
         // loads that straddle its stores (a version reading four u64 words
         // ran 2× slower for that store-forwarding stall, and a pack's
         // message loop 1.5×).
-        // Direction as raw + 180·W in integers: "unknown" (361) is one test.
-        let direction = u16::from(get_u8(b, field::DIRECTION)) + 180 * u16::from(get_flag(b, field::EW_DIRECTION));
-        let vertical = get_u8(b, field::SPEED_VERTICAL) as i8;
-        let altitude = |f: FieldSpec| crate::Altitude::from_raw(get_u16(b, f)).metres();
+        let west = u16::from(get_flag(b, field::EW_DIRECTION));
+        let multiplier = u16::from(get_flag(b, field::SPEED_MULT));
+        // Direction as raw + 180·W in integers, then one exact conversion.
+        let direction = u16::from(get_u8(b, field::DIRECTION)) + 180 * west;
+        // Ground speed in quarter metres per second, exactly: raw, or
+        // 3·raw + 255 with the multiplier (raw·0.75 + 63.75 = (3·raw + 255)/4),
+        // so both of the reference's branches are one conversion and one
+        // exact multiplication.
+        let speed = u16::from(get_u8(b, field::SPEED_HORIZONTAL));
+        let quarters = speed + multiplier * (2 * speed + 255);
+        let altitude = |f: FieldSpec| AltitudeReading::new(crate::Altitude::from_raw(get_u16(b, f)).wire_metres());
+        let timestamp = get_u16(b, field::TIMESTAMP);
         LocationValues {
-            latitude: self.latitude().degrees(),
-            longitude: self.longitude().degrees(),
-            direction: (direction != 361).then_some(direction as f32),
-            speed_horizontal: self.speed_horizontal().metres_per_second(),
-            speed_vertical: (vertical != VerticalSpeed::UNKNOWN.raw()).then_some(vertical as f32 * 0.5),
+            latitude: Angle::from_raw(get_u32(b, field::LATITUDE) as i32).degrees(),
+            longitude: Angle::from_raw(get_u32(b, field::LONGITUDE) as i32).degrees(),
+            direction: DirectionReading::new(f32::from(direction)),
+            speed_horizontal: HorizontalSpeedReading::new(f32::from(quarters) * 0.25),
+            speed_vertical: VerticalSpeedReading::new(
+                VerticalSpeed::from_raw(get_u8(b, field::SPEED_VERTICAL) as i8).wire_metres_per_second(),
+            ),
             altitude_baro: altitude(field::ALTITUDE_BARO),
             altitude_geo: altitude(field::ALTITUDE_GEO),
             height: altitude(field::HEIGHT),
-            timestamp: self.timestamp().seconds(),
-            status: self.status(),
-            height_type: self.height_type(),
-            horiz_accuracy: self.horiz_accuracy(),
-            vert_accuracy: self.vert_accuracy(),
-            baro_accuracy: self.baro_accuracy(),
-            speed_accuracy: self.speed_accuracy(),
-            ts_accuracy: self.ts_accuracy(),
+            // The reference's INV_TIMESTAMP is 65535.0, not 6553.5.
+            timestamp: match TenthsAfterHour::from_raw(timestamp).seconds() {
+                Some(seconds) => TimestampReading::new(seconds),
+                None => TimestampReading::UNKNOWN,
+            },
+            status: Status::from_wire(get_bits(b, field::STATUS)),
+            height_type: HeightType::from_wire(get_bits(b, field::HEIGHT_TYPE)),
+            horiz_accuracy: HorizontalAccuracy::from_wire(get_bits(b, field::HORIZ_ACCURACY)),
+            vert_accuracy: VerticalAccuracy::from_wire(get_bits(b, field::VERT_ACCURACY)),
+            baro_accuracy: VerticalAccuracy::from_wire(get_bits(b, field::BARO_ACCURACY)),
+            speed_accuracy: SpeedAccuracy::from_wire(get_bits(b, field::SPEED_ACCURACY)),
+            ts_accuracy: TimestampAccuracy::from_wire(get_bits(b, field::TS_ACCURACY)),
         }
     }
+}
+
+/// [`LocationValues::decode`]'s refusal, out of line.
+#[cold]
+#[inline(never)]
+fn wrong_type(actual: u8) -> crate::DecodeError {
+    crate::DecodeError::WrongType { expected: MESSAGE_TYPE, actual }
 }
 
 impl core::fmt::Debug for Location {
@@ -392,7 +541,7 @@ impl core::fmt::Debug for Location {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Altitude, DecodeError};
+    use crate::DecodeError;
     use proptest::prelude::*;
 
     #[test]
@@ -433,6 +582,146 @@ mod tests {
         Location::decode(&b).unwrap()
     }
 
+    /// What `from_values` must equal: the constructors, field by field.
+    fn by_constructors(v: &LocationValues) -> Result<Location, EncodeError> {
+        Ok(Location::default()
+            .with_status(v.status)
+            .with_height_type(v.height_type)
+            .with_direction(Direction::from_degrees(v.direction.wire())?)
+            .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(v.speed_horizontal.wire())?)
+            .with_speed_vertical(VerticalSpeed::from_metres_per_second(v.speed_vertical.wire())?)
+            .with_latitude(Angle::latitude("latitude", v.latitude)?)
+            .with_longitude(Angle::longitude("longitude", v.longitude)?)
+            .with_altitude_baro(Altitude::from_metres("altitude_baro", v.altitude_baro.wire())?)
+            .with_altitude_geo(Altitude::from_metres("altitude_geo", v.altitude_geo.wire())?)
+            .with_height(Altitude::from_metres("height", v.height.wire())?)
+            .with_horiz_accuracy(v.horiz_accuracy)
+            .with_vert_accuracy(v.vert_accuracy)
+            .with_baro_accuracy(v.baro_accuracy)
+            .with_speed_accuracy(v.speed_accuracy)
+            .with_timestamp(TenthsAfterHour::from_seconds(v.timestamp.wire())?)
+            .with_ts_accuracy(v.ts_accuracy))
+    }
+
+    /// A binary32 a field accepts: inside its range (its ends and halves
+    /// included) or its sentinel.
+    fn accepted_f32(min: f32, max: f32, sentinel: f32) -> impl Strategy<Value = f32> {
+        prop_oneof![
+            6 => min..=max,
+            1 => Just(min),
+            1 => Just(max),
+            1 => Just(sentinel),
+            1 => ((min * 2.0) as i32..=(max * 2.0) as i32).prop_map(|n| n as f32 * 0.5),
+        ]
+    }
+
+    /// Any binary32, near the edges of the fields' ranges often: the ends
+    /// and their neighbours, the sentinels, halves, NaN and infinities.
+    fn wild_f32() -> impl Strategy<Value = f32> {
+        let edges = [0.0f32, 360.0, 361.0, 254.25, 255.0, -62.0, 62.0, 63.0, -1000.0, 31767.5, 3600.0, 65535.0];
+        prop_oneof![
+            3 => (proptest::sample::select(edges.to_vec()), -3i32..=3)
+                .prop_map(|(x, k)| f32::from_bits(x.to_bits().wrapping_add_signed(k))),
+            1 => (-4000i32..140_000).prop_map(|n| n as f32 * 0.5),
+            1 => prop_oneof![Just(f32::NAN), Just(f32::INFINITY), Just(f32::NEG_INFINITY), Just(-0.0f32)],
+            1 => any::<f32>(),
+        ]
+    }
+
+    fn wild_f64() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            (proptest::sample::select(vec![90.0f64, -90.0, 180.0, -180.0]), -3i64..=3)
+                .prop_map(|(x, k)| f64::from_bits(x.to_bits().wrapping_add_signed(k))),
+            prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+            any::<f64>(),
+        ]
+    }
+
+    /// Values every field of which is accepted, and in half the cases one
+    /// field (of the nine checked) replaced by a wild value.
+    fn location_values() -> impl Strategy<Value = LocationValues> {
+        let floats = (
+            accepted_f32(0.0, 360.0, 361.0),
+            accepted_f32(0.0, 254.25, 255.0),
+            accepted_f32(-62.0, 62.0, 63.0),
+            accepted_f32(-1000.0, 31767.5, -1000.0),
+            accepted_f32(-1000.0, 31767.5, -1000.0),
+            accepted_f32(-1000.0, 31767.5, -1000.0),
+            accepted_f32(0.0, 3600.0, 65535.0),
+        );
+        let angles = (-90.0f64..=90.0, -180.0f64..=180.0);
+        let codes = proptest::array::uniform7(0u8..16);
+        let wild = proptest::option::of((0usize..9, wild_f32(), wild_f64()));
+        (floats, angles, codes, wild).prop_map(|((d, s, vs, ab, ag, h, t), (lat, lon), c, wild)| {
+            let mut v = LocationValues {
+                latitude: lat,
+                longitude: lon,
+                direction: DirectionReading::new(d),
+                speed_horizontal: HorizontalSpeedReading::new(s),
+                speed_vertical: VerticalSpeedReading::new(vs),
+                altitude_baro: AltitudeReading::new(ab),
+                altitude_geo: AltitudeReading::new(ag),
+                height: AltitudeReading::new(h),
+                timestamp: TimestampReading::new(t),
+                status: Status::from_wire(c[0]),
+                height_type: HeightType::from_wire(c[1]),
+                horiz_accuracy: HorizontalAccuracy::from_wire(c[2]),
+                vert_accuracy: VerticalAccuracy::from_wire(c[3]),
+                baro_accuracy: VerticalAccuracy::from_wire(c[4]),
+                speed_accuracy: SpeedAccuracy::from_wire(c[5]),
+                ts_accuracy: TimestampAccuracy::from_wire(c[6]),
+            };
+            match wild {
+                Some((0, x, _)) => v.direction = DirectionReading::new(x),
+                Some((1, x, _)) => v.speed_horizontal = HorizontalSpeedReading::new(x),
+                Some((2, x, _)) => v.speed_vertical = VerticalSpeedReading::new(x),
+                Some((3, _, x)) => v.latitude = x,
+                Some((4, _, x)) => v.longitude = x,
+                Some((5, x, _)) => v.altitude_baro = AltitudeReading::new(x),
+                Some((6, x, _)) => v.altitude_geo = AltitudeReading::new(x),
+                Some((7, x, _)) => v.height = AltitudeReading::new(x),
+                Some((_, x, _)) => v.timestamp = TimestampReading::new(x),
+                None => {}
+            }
+            v
+        })
+    }
+
+    #[test]
+    fn sentinels_encode_as_unknown() {
+        let v = LocationValues {
+            direction: DirectionReading::UNKNOWN,
+            speed_horizontal: HorizontalSpeedReading::UNKNOWN,
+            speed_vertical: VerticalSpeedReading::UNKNOWN,
+            altitude_geo: AltitudeReading::UNKNOWN,
+            timestamp: TimestampReading::UNKNOWN,
+            ..LocationValues::default()
+        };
+        let m = Location::from_values(&v).unwrap();
+        assert_eq!(m.direction(), Direction::UNKNOWN);
+        assert_eq!(m.speed_horizontal(), HorizontalSpeed::UNKNOWN);
+        assert_eq!(m.speed_vertical(), VerticalSpeed::UNKNOWN);
+        assert_eq!(m.altitude_geo(), Altitude::UNKNOWN);
+        assert_eq!(m.timestamp(), TenthsAfterHour::UNKNOWN);
+        assert_eq!(m.values(), v);
+        assert_eq!(m.values().timestamp.get(), None);
+    }
+
+    #[test]
+    fn refusal_names_the_first_field_in_wire_order() {
+        let v = LocationValues {
+            speed_vertical: VerticalSpeedReading::new(62.5),
+            height: AltitudeReading::new(f32::NAN),
+            ..LocationValues::default()
+        };
+        assert!(matches!(
+            Location::from_values(&v),
+            Err(EncodeError::OutOfRange { field: "speed_vertical", max: 62.0, .. })
+        ));
+        let v = LocationValues { height: AltitudeReading::new(f32::NAN), ..LocationValues::default() };
+        assert_eq!(Location::from_values(&v), Err(EncodeError::NotFinite { field: "height" }));
+    }
+
     proptest! {
         #[test]
         fn decode_encode_is_identity(mut b in proptest::array::uniform25(any::<u8>())) {
@@ -440,7 +729,8 @@ mod tests {
             prop_assert_eq!(Location::decode(&b).unwrap().encode(), b);
         }
 
-        /// `values()` is the per-field accessors, bit for bit.
+        /// `values()` is the per-field accessors, bit for bit: each reading's
+        /// value is the accessor's, and its wire form the reference's float.
         #[test]
         fn values_are_the_accessors(b in proptest::array::uniform25(any::<u8>())) {
             let m = location(b);
@@ -448,13 +738,18 @@ mod tests {
             let bits = |x: Option<f32>| x.map(f32::to_bits);
             prop_assert_eq!(v.latitude.to_bits(), m.latitude().degrees().to_bits());
             prop_assert_eq!(v.longitude.to_bits(), m.longitude().degrees().to_bits());
-            prop_assert_eq!(bits(v.direction), bits(m.direction().degrees()));
-            prop_assert_eq!(bits(v.speed_horizontal), bits(m.speed_horizontal().metres_per_second()));
-            prop_assert_eq!(bits(v.speed_vertical), bits(m.speed_vertical().metres_per_second()));
-            prop_assert_eq!(bits(v.altitude_baro), bits(m.altitude_baro().metres()));
-            prop_assert_eq!(bits(v.altitude_geo), bits(m.altitude_geo().metres()));
-            prop_assert_eq!(bits(v.height), bits(m.height().metres()));
-            prop_assert_eq!(bits(v.timestamp), bits(m.timestamp().seconds()));
+            prop_assert_eq!(bits(v.direction.get()), bits(m.direction().degrees()));
+            prop_assert_eq!(bits(v.speed_horizontal.get()), bits(m.speed_horizontal().metres_per_second()));
+            prop_assert_eq!(bits(v.speed_vertical.get()), bits(m.speed_vertical().metres_per_second()));
+            prop_assert_eq!(bits(v.altitude_baro.get()), bits(m.altitude_baro().metres()));
+            prop_assert_eq!(bits(v.altitude_geo.get()), bits(m.altitude_geo().metres()));
+            prop_assert_eq!(bits(v.height.get()), bits(m.height().metres()));
+            prop_assert_eq!(bits(v.timestamp.get()), bits(m.timestamp().seconds()));
+            prop_assert_eq!(v.direction.wire().to_bits(), m.direction().wire_degrees().to_bits());
+            prop_assert_eq!(v.speed_horizontal.wire().to_bits(), m.speed_horizontal().wire_metres_per_second().to_bits());
+            prop_assert_eq!(v.speed_vertical.wire().to_bits(), m.speed_vertical().wire_metres_per_second().to_bits());
+            prop_assert_eq!(v.altitude_geo.wire().to_bits(), m.altitude_geo().wire_metres().to_bits());
+            prop_assert_eq!(v.timestamp.wire().to_bits(), m.timestamp().seconds().unwrap_or(65535.0).to_bits());
             prop_assert_eq!(
                 (v.status, v.height_type, v.horiz_accuracy, v.vert_accuracy),
                 (m.status(), m.height_type(), m.horiz_accuracy(), m.vert_accuracy())
@@ -465,6 +760,28 @@ mod tests {
             );
         }
 
+        /// `from_values` is the nine unit constructors and the setters:
+        /// the same bytes, or the same error, for any values at all.
+        #[test]
+        fn from_values_is_the_constructors(v in location_values()) {
+            prop_assert_eq!(Location::from_values(&v), by_constructors(&v));
+        }
+
+        /// A decoded Location's values encode back to themselves whenever
+        /// they are encodable (decoding is exact, and encoding rounds a
+        /// decoded value to itself), but for 360°, which the reference
+        /// sends as 0°.
+        #[test]
+        fn values_round_trip(b in proptest::array::uniform25(any::<u8>())) {
+            let mut v = location(b).values();
+            if let Ok(back) = Location::from_values(&v) {
+                if v.direction.wire() == 360.0 {
+                    v.direction = DirectionReading::new(0.0);
+                }
+                prop_assert_eq!(back.values(), v);
+                prop_assert!(back.reserved().is_zero());
+            }
+        }
         /// Each setter writes its field's bits (the field table's) and no others.
         #[test]
         fn setters_write_only_their_bits(a in proptest::array::uniform25(any::<u8>()), d in proptest::array::uniform25(any::<u8>())) {

@@ -6,6 +6,8 @@
 //! check the ranges the reference encoder checks, plus NaN and infinities,
 //! and round exactly as the reference does (`spec/README.md`, "Rounding").
 
+use core::ops::RangeInclusive;
+
 use crate::error::EncodeError;
 
 // `roundf` in two forms, the same function (tests hold both equal to
@@ -191,6 +193,95 @@ fn range_error(field: &'static str, value: f64, min: f64, max: f64, unknown: Opt
     EncodeError::OutOfRange { field, value, min, max, unknown }
 }
 
+/// A physical value as the reference's decoder gives it: a binary32 that is
+/// the field's "unknown" sentinel when the aircraft did not know the value
+/// (361° for direction, 255 m/s for ground speed, 63 m/s for vertical speed,
+/// −1000 m for an altitude, 65535 s for the timestamp), whose bit pattern is
+/// `UNKNOWN_BITS`.
+///
+/// It is `Option<f32>` in the four bytes of the reference's `float`: the
+/// sentinel is tested when the value is read ([`Reading::get`]), not when
+/// it is decoded, so a decode is the reference's arithmetic and nothing more,
+/// and a struct of readings is stored with a few wide writes. No decoded
+/// value but the unknown one equals its field's sentinel (each sentinel is
+/// one wire value's image, and distinct wire values give distinct floats).
+/// When encoding, the sentinel is read as "unknown", as the reference's
+/// encoder does, and every other value, NaN included, is range-checked.
+///
+/// ```
+/// use ridx::*;
+///
+/// let known = DirectionReading::new(271.0);
+/// assert_eq!(known.get(), Some(271.0));
+/// assert_eq!(DirectionReading::UNKNOWN.get(), None);
+/// assert_eq!(DirectionReading::UNKNOWN.wire(), 361.0); // the reference's float
+/// assert_eq!(DirectionReading::from(None::<f32>), DirectionReading::UNKNOWN);
+/// ```
+#[derive(Clone, Copy, PartialEq)]
+#[repr(transparent)]
+pub struct Reading<const UNKNOWN_BITS: u32>(f32);
+
+/// Direction over ground, degrees; 361 is unknown.
+pub type DirectionReading = Reading<{ f32::to_bits(361.0) }>;
+/// Ground speed, m/s; 255 is unknown.
+pub type HorizontalSpeedReading = Reading<{ f32::to_bits(255.0) }>;
+/// Vertical speed, m/s, up positive; 63 is unknown.
+pub type VerticalSpeedReading = Reading<{ f32::to_bits(63.0) }>;
+/// An altitude or height, m; −1000 is unknown.
+pub type AltitudeReading = Reading<{ f32::to_bits(-1000.0) }>;
+/// Seconds after the hour; 65535 is unknown (the reference's `INV_TIMESTAMP`).
+pub type TimestampReading = Reading<{ f32::to_bits(65535.0) }>;
+
+impl<const UNKNOWN_BITS: u32> Reading<UNKNOWN_BITS> {
+    /// The field's "unknown": its sentinel.
+    pub const UNKNOWN: Self = Self(f32::from_bits(UNKNOWN_BITS));
+
+    /// A value as it is (an encoder range-checks it; the sentinel is "unknown").
+    #[inline(always)]
+    pub const fn new(value: f32) -> Self {
+        Self(value)
+    }
+
+    /// The value, or `None` for the field's sentinel.
+    #[inline(always)]
+    pub fn get(self) -> Option<f32> {
+        (self.0.to_bits() != UNKNOWN_BITS).then_some(self.0)
+    }
+
+    /// True unless the value is the field's sentinel.
+    #[inline(always)]
+    pub fn is_known(self) -> bool {
+        self.0.to_bits() != UNKNOWN_BITS
+    }
+
+    /// The value including the sentinel: the reference's `float`.
+    #[inline(always)]
+    pub const fn wire(self) -> f32 {
+        self.0
+    }
+}
+
+impl<const UNKNOWN_BITS: u32> From<Option<f32>> for Reading<UNKNOWN_BITS> {
+    fn from(value: Option<f32>) -> Self {
+        value.map_or(Self::UNKNOWN, Self)
+    }
+}
+
+impl<const UNKNOWN_BITS: u32> From<Reading<UNKNOWN_BITS>> for Option<f32> {
+    fn from(reading: Reading<UNKNOWN_BITS>) -> Self {
+        reading.get()
+    }
+}
+
+impl<const UNKNOWN_BITS: u32> core::fmt::Debug for Reading<UNKNOWN_BITS> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.get() {
+            Some(value) => value.fmt(f),
+            None => f.write_str("unknown"),
+        }
+    }
+}
+
 /// A latitude or longitude in units of 1e-7 degree (signed 32-bit on the wire).
 ///
 /// 0 (with the other coordinate 0) means unknown.
@@ -221,8 +312,26 @@ impl Angle {
         if !within_f64(degrees, limit) {
             return Err(refused_f64(field, degrees, limit));
         }
+        Ok(Self::from_in_range(degrees))
+    }
+
+    /// True for what [`Angle::latitude`] accepts: |degrees| ≤ 90.
+    #[inline(always)]
+    pub(crate) fn encodable_latitude(degrees: f64) -> bool {
+        within_f64(degrees, 90.0)
+    }
+
+    /// True for what [`Angle::longitude`] accepts: |degrees| ≤ 180.
+    #[inline(always)]
+    pub(crate) fn encodable_longitude(degrees: f64) -> bool {
+        within_f64(degrees, 180.0)
+    }
+
+    /// The constructors' value of degrees they accept.
+    #[inline(always)]
+    pub(crate) fn from_in_range(degrees: f64) -> Self {
         // |round(180·1e7)| = 1.8e9 < 2^31: no clamp is ever reached.
-        Ok(Self(round_f64(degrees * 1e7)))
+        Self(round_f64(degrees * 1e7))
     }
 
     /// The raw value, 1e-7 degree.
@@ -261,12 +370,27 @@ impl Altitude {
     #[inline]
     pub fn from_metres(field: &'static str, metres: f32) -> Result<Self, EncodeError> {
         // NaN fails the range test too; the refusal says which it was.
-        if !(Self::MIN_METRES..=Self::MAX_METRES).contains(&metres) {
+        if !Self::RANGE.contains(&metres) {
             return Err(refused_f32(field, metres, Self::MIN_METRES, Self::MAX_METRES, None));
         }
-        // m + 1000 ≥ 0 and ≤ 32767.5, so the rounded value is in 0..=65535
-        // (the reference's clamp is never reached); / 0.5 is exact.
-        Ok(Self(round_nonnegative_f32((metres + 1000.0) / 0.5) as u16))
+        Ok(Self::from_in_range(metres))
+    }
+
+    /// The range [`Altitude::from_metres`] accepts (besides its sentinel).
+    pub(crate) const RANGE: RangeInclusive<f32> = Self::MIN_METRES..=Self::MAX_METRES;
+
+    /// [`Altitude::from_metres`] of a value in [`Self::RANGE`].
+    #[inline(always)]
+    pub(crate) fn from_in_range(metres: f32) -> Self {
+        // y = (m + 1000) / 0.5 is in [0, 65535] (the reference's clamp is
+        // never reached; / 0.5 is exact), and roundf(y) = trunc(y + ½) with
+        // the sum in binary32: the sum is exact, or rounds without crossing
+        // an integer, for every y ≥ 0 but ½ − 2⁻²⁵, and that y is not an
+        // altitude's (m + 1000 is a multiple of 2⁻¹⁵ here). One add and a
+        // conversion instead of the magic-number rounding and its tie test;
+        // `altitude_rounding_is_roundf` holds it at every float near −1000
+        // and at every half step.
+        Self(((metres + 1000.0) / 0.5 + 0.5) as u16)
     }
 
     /// The raw value.
@@ -312,20 +436,29 @@ impl HorizontalSpeed {
     #[inline]
     pub fn from_metres_per_second(metres_per_second: f32) -> Result<Self, EncodeError> {
         let speed = metres_per_second;
-        if !(0.0..=Self::MAX_METRES_PER_SECOND).contains(&speed) {
+        if !Self::RANGE.contains(&speed) {
             return Self::outside_range(speed);
         }
+        Ok(Self::from_in_range(speed))
+    }
+
+    /// The range [`HorizontalSpeed::from_metres_per_second`] accepts (besides its sentinel).
+    pub(crate) const RANGE: RangeInclusive<f32> = 0.0..=Self::MAX_METRES_PER_SECOND;
+
+    /// [`HorizontalSpeed::from_metres_per_second`] of a value in [`Self::RANGE`].
+    #[inline(always)]
+    pub(crate) fn from_in_range(speed: f32) -> Self {
         // The reference adds 0.5 and truncates here (not roundf); for
         // non-negative values that is half away from zero too, and this
         // reproduces its binary32 arithmetic exactly.
         if speed <= 255.0 * 0.25 {
-            Ok(Self { raw: (speed / 0.25 + 0.5) as u8, multiplier: false })
+            Self { raw: (speed / 0.25 + 0.5) as u8, multiplier: false }
         } else {
             // The reference divides by 0.75; multiplying by 4/3 gives the
             // same raw byte for every binary32 in (63.75, 254.25] (a test
             // tries all 16.7 million) at a fraction of a division's cost.
             // At most 254, so no clamp.
-            Ok(Self { raw: ((speed - 255.0 * 0.25) * (4.0 / 3.0) + 0.5) as u8, multiplier: true })
+            Self { raw: ((speed - 255.0 * 0.25) * (4.0 / 3.0) + 0.5) as u8, multiplier: true }
         }
     }
 
@@ -390,11 +523,20 @@ impl VerticalSpeed {
     #[inline]
     pub fn from_metres_per_second(metres_per_second: f32) -> Result<Self, EncodeError> {
         let speed = metres_per_second;
-        if !(-Self::MAX_METRES_PER_SECOND..=Self::MAX_METRES_PER_SECOND).contains(&speed) {
+        if !Self::RANGE.contains(&speed) {
             return Self::outside_range(speed);
         }
+        Ok(Self::from_in_range(speed))
+    }
+
+    /// The range [`VerticalSpeed::from_metres_per_second`] accepts (besides its sentinel).
+    pub(crate) const RANGE: RangeInclusive<f32> = -Self::MAX_METRES_PER_SECOND..=Self::MAX_METRES_PER_SECOND;
+
+    /// [`VerticalSpeed::from_metres_per_second`] of a value in [`Self::RANGE`].
+    #[inline(always)]
+    pub(crate) fn from_in_range(speed: f32) -> Self {
         // |v / 0.5| ≤ 124 (exact): the reference's clamp to i8 is never reached.
-        Ok(Self(round_f32(speed / 0.5) as i8))
+        Self(round_f32(speed / 0.5) as i8)
     }
 
     /// `from_metres_per_second` outside [−62, 62]: the sentinel 63 or a refusal.
@@ -443,15 +585,24 @@ impl Direction {
     /// `roundf`, 360 → 0, below 180 east, otherwise west with raw = d − 180.
     #[inline]
     pub fn from_degrees(degrees: f32) -> Result<Self, EncodeError> {
-        if !(0.0..=360.0).contains(&degrees) {
+        if !Self::RANGE.contains(&degrees) {
             return Self::outside_range(degrees);
         }
+        Ok(Self::from_in_range(degrees))
+    }
+
+    /// The range [`Direction::from_degrees`] accepts (besides its sentinel).
+    pub(crate) const RANGE: RangeInclusive<f32> = 0.0..=360.0;
+
+    /// [`Direction::from_degrees`] of a value in [`Self::RANGE`].
+    #[inline(always)]
+    pub(crate) fn from_in_range(degrees: f32) -> Self {
         // 0..=360, then 360 → 0; no branch: selects the compiler turns into
         // conditional moves.
         let rounded = round_nonnegative_f32(degrees);
         let rounded = if rounded == 360 { 0 } else { rounded };
         let west = rounded >= 180;
-        Ok(Self { raw: (rounded - if west { 180 } else { 0 }) as u8, west })
+        Self { raw: (rounded - if west { 180 } else { 0 }) as u8, west }
     }
 
     /// `from_degrees` outside [0, 360]: the sentinel 361 or a refusal.
@@ -512,12 +663,21 @@ impl TenthsAfterHour {
     /// From seconds in [0, 3600] or exactly 65535 (unknown): `roundf(s·10)`.
     #[inline]
     pub fn from_seconds(seconds: f32) -> Result<Self, EncodeError> {
-        if !(0.0..=3600.0).contains(&seconds) {
+        if !Self::RANGE.contains(&seconds) {
             return Self::outside_range(seconds);
         }
+        Ok(Self::from_in_range(seconds))
+    }
+
+    /// The range [`TenthsAfterHour::from_seconds`] accepts (besides its sentinel).
+    pub(crate) const RANGE: RangeInclusive<f32> = 0.0..=3600.0;
+
+    /// [`TenthsAfterHour::from_seconds`] of a value in [`Self::RANGE`].
+    #[inline(always)]
+    pub(crate) fn from_in_range(seconds: f32) -> Self {
         // s·10 ≤ 36000 (rounding is monotonic and 36000 is exact): the
         // reference's clamp is never reached.
-        Ok(Self(round_nonnegative_f32(seconds * 10.0) as u16))
+        Self(round_nonnegative_f32(seconds * 10.0) as u16)
     }
 
     /// `from_seconds` outside [0, 3600]: the sentinel 65535 or a refusal.
@@ -669,6 +829,22 @@ mod tests {
             assert_eq!(tenths_to_seconds(raw).to_bits(), division.to_bits(), "raw {raw}");
             let seconds = TenthsAfterHour::from_raw(raw).seconds();
             assert_eq!(seconds.map(f32::to_bits), (raw != 0xFFFF).then_some(division.to_bits()), "raw {raw}");
+        }
+    }
+
+    /// Altitude's `trunc(y + ½)` is `roundf(y)`: at every binary32 in
+    /// [−1000, −999] (y below 2, where a sum could cross 1) and within three
+    /// ulps of every half step of the range.
+    #[test]
+    fn altitude_rounding_is_roundf() {
+        let reference = |m: f32| ((m + 1000.0) / 0.5).round() as u16;
+        let near_minimum = ((-999.0f32).to_bits()..=(-1000.0f32).to_bits()).map(f32::from_bits);
+        let halves = (0..=65535u32).flat_map(|n| {
+            let tie = (n as f32 + 0.5) * 0.5 - 1000.0;
+            (-3..=3).map(move |k| f32::from_bits(tie.to_bits().wrapping_add_signed(k)))
+        });
+        for m in near_minimum.chain(halves).filter(|m| Altitude::RANGE.contains(m)) {
+            assert_eq!(Altitude::from_metres("height", m).unwrap().raw(), reference(m), "{m}");
         }
     }
 
