@@ -210,6 +210,14 @@ fn location_physical(c: &mut Criterion) {
         b.iter(|| keep(encode_by_constructors(black_box(&physical))))
     });
     group.bench_function("decode_to_physical_values", |b| b.iter(|| keep(LocationValues::decode(black_box(&bytes)))));
+    // Into the caller's value, as `decodeLocationMessage(&out, &in)`.
+    let mut values = physical;
+    group.bench_function("decode_to_physical_values_into", |b| {
+        b.iter(|| {
+            keep(values.decode_into(black_box(&bytes)));
+            black_box(&values);
+        })
+    });
     group.bench_function("decode_to_physical_values_in_two_steps", |b| {
         b.iter(|| keep(Location::decode(black_box(&bytes)).map(|m| m.values())))
     });

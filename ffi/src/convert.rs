@@ -43,26 +43,28 @@ pub fn encode_basic_id(d: &ODID_BasicID_data) -> Result<Bytes, EncodeError> {
     Ok(BasicId::new(id_type, ua_type, uas_id).encode())
 }
 
-/// `encodeLocationMessage`, every range of `../vectors/README.md`.
+/// `encodeLocationMessage`, every range of `../vectors/README.md`: the
+/// codes checked here, the physical values by [`Location::from_values`].
 pub fn encode_location(d: &ODID_Location_data) -> Result<Bytes, EncodeError> {
-    Ok(Location::default()
-        .with_status(Status::try_from_i64(int(d.Status))?)
-        .with_height_type(HeightType::try_from_i64(int(d.HeightType))?)
-        .with_direction(Direction::from_degrees(d.Direction)?)
-        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(d.SpeedHorizontal)?)
-        .with_speed_vertical(VerticalSpeed::from_metres_per_second(d.SpeedVertical)?)
-        .with_latitude(Angle::latitude("latitude", d.Latitude)?)
-        .with_longitude(Angle::longitude("longitude", d.Longitude)?)
-        .with_altitude_baro(Altitude::from_metres("altitude_baro", d.AltitudeBaro)?)
-        .with_altitude_geo(Altitude::from_metres("altitude_geo", d.AltitudeGeo)?)
-        .with_height(Altitude::from_metres("height", d.Height)?)
-        .with_horiz_accuracy(HorizontalAccuracy::try_from_i64(int(d.HorizAccuracy))?)
-        .with_vert_accuracy(VerticalAccuracy::try_from_i64(int(d.VertAccuracy))?)
-        .with_baro_accuracy(VerticalAccuracy::try_from_i64(int(d.BaroAccuracy))?)
-        .with_speed_accuracy(SpeedAccuracy::try_from_i64(int(d.SpeedAccuracy))?)
-        .with_timestamp(TenthsAfterHour::from_seconds(d.TimeStamp)?)
-        .with_ts_accuracy(TimestampAccuracy::try_from_i64(int(d.TSAccuracy))?)
-        .encode())
+    let values = LocationValues {
+        latitude: d.Latitude,
+        longitude: d.Longitude,
+        direction: DirectionReading::new(d.Direction),
+        speed_horizontal: HorizontalSpeedReading::new(d.SpeedHorizontal),
+        speed_vertical: VerticalSpeedReading::new(d.SpeedVertical),
+        altitude_baro: AltitudeReading::new(d.AltitudeBaro),
+        altitude_geo: AltitudeReading::new(d.AltitudeGeo),
+        height: AltitudeReading::new(d.Height),
+        timestamp: TimestampReading::new(d.TimeStamp),
+        status: Status::try_from_i64(int(d.Status))?,
+        height_type: HeightType::try_from_i64(int(d.HeightType))?,
+        horiz_accuracy: HorizontalAccuracy::try_from_i64(int(d.HorizAccuracy))?,
+        vert_accuracy: VerticalAccuracy::try_from_i64(int(d.VertAccuracy))?,
+        baro_accuracy: VerticalAccuracy::try_from_i64(int(d.BaroAccuracy))?,
+        speed_accuracy: SpeedAccuracy::try_from_i64(int(d.SpeedAccuracy))?,
+        ts_accuracy: TimestampAccuracy::try_from_i64(int(d.TSAccuracy))?,
+    };
+    Ok(Location::from_values(&values)?.encode())
 }
 
 /// `encodeAuthMessage`: AuthType 0..15, DataPage < 16; page 0 also
@@ -127,27 +129,29 @@ pub fn decode_basic_id(bytes: &Bytes, out: &mut ODID_BasicID_data) -> Result<(),
     Ok(())
 }
 
-/// `decodeLocationMessage`: the wire values as the reference's floats.
+/// `decodeLocationMessage`: the wire values as the reference's floats
+/// ([`LocationValues::decode`]; each reading's `wire()` is the reference's
+/// float, sentinel included).
 pub fn decode_location(bytes: &Bytes, out: &mut ODID_Location_data) -> Result<(), DecodeError> {
-    let m = Location::decode(bytes)?;
+    let v = LocationValues::decode(bytes)?;
     *out = ODID_Location_data {
-        Status: c_int::from(m.status().code()),
-        Direction: m.direction().wire_degrees(),
-        SpeedHorizontal: m.speed_horizontal().wire_metres_per_second(),
-        SpeedVertical: m.speed_vertical().wire_metres_per_second(),
-        Latitude: m.latitude().degrees(),
-        Longitude: m.longitude().degrees(),
-        AltitudeBaro: m.altitude_baro().wire_metres(),
-        AltitudeGeo: m.altitude_geo().wire_metres(),
-        HeightType: c_int::from(m.height_type().code()),
-        Height: m.height().wire_metres(),
-        HorizAccuracy: c_int::from(m.horiz_accuracy().code()),
-        VertAccuracy: c_int::from(m.vert_accuracy().code()),
-        BaroAccuracy: c_int::from(m.baro_accuracy().code()),
-        SpeedAccuracy: c_int::from(m.speed_accuracy().code()),
-        TSAccuracy: c_int::from(m.ts_accuracy().code()),
+        Status: c_int::from(v.status.code()),
+        Direction: v.direction.wire(),
+        SpeedHorizontal: v.speed_horizontal.wire(),
+        SpeedVertical: v.speed_vertical.wire(),
+        Latitude: v.latitude,
+        Longitude: v.longitude,
+        AltitudeBaro: v.altitude_baro.wire(),
+        AltitudeGeo: v.altitude_geo.wire(),
+        HeightType: c_int::from(v.height_type.code()),
+        Height: v.height.wire(),
+        HorizAccuracy: c_int::from(v.horiz_accuracy.code()),
+        VertAccuracy: c_int::from(v.vert_accuracy.code()),
+        BaroAccuracy: c_int::from(v.baro_accuracy.code()),
+        SpeedAccuracy: c_int::from(v.speed_accuracy.code()),
+        TSAccuracy: c_int::from(v.ts_accuracy.code()),
         // INV_TIMESTAMP (0xFFFF on the wire) decodes as 65535.0f.
-        TimeStamp: m.timestamp().seconds().unwrap_or(65535.0),
+        TimeStamp: v.timestamp.wire(),
     };
     Ok(())
 }

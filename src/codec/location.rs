@@ -459,6 +459,29 @@ impl LocationValues {
         Ok(Self::of(bytes))
     }
 
+    /// [`LocationValues::decode`] into `self`, as `decodeLocationMessage`
+    /// fills the caller's struct: a receiver's loop keeps one value and
+    /// nothing is moved. On an error `self` is left as it was.
+    ///
+    /// ```
+    /// use ridx::*;
+    ///
+    /// let mut values = LocationValues::default();
+    /// let bytes = Location::default().with_status(Status::AIRBORNE).encode();
+    /// values.decode_into(&bytes)?;
+    /// assert_eq!(values.status, Status::AIRBORNE);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[inline]
+    pub fn decode_into(&mut self, bytes: &Bytes) -> Result<(), crate::DecodeError> {
+        let actual = get_bits(bytes, field::MESSAGE_TYPE);
+        if actual != MESSAGE_TYPE {
+            return Err(wrong_type(actual));
+        }
+        *self = Self::of(bytes);
+        Ok(())
+    }
+
     /// The values of a Location's bytes (its type nibble is not read).
     #[inline(always)]
     fn of(b: &Bytes) -> Self {
