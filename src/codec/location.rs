@@ -296,6 +296,8 @@ impl Location {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+// In declaration order: the seven readings side by side, stored with two
+// vector writes.
 #[repr(C)]
 pub struct LocationValues {
     /// Degrees ([`Location::latitude`]).
