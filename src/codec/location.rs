@@ -379,21 +379,22 @@ impl Location {
         let (direction, speed, vertical) = (v.direction.wire(), v.speed_horizontal.wire(), v.speed_vertical.wire());
         let (baro, geo, height, seconds) =
             (v.altitude_baro.wire(), v.altitude_geo.wire(), v.height.wire(), v.timestamp.wire());
-        // Inside every range: the fast path, a branch a bound, all taken
-        // the same way. Anything else (a sentinel, or a refusal) goes the
-        // constructors' way, out of line.
-        // Inside every range: the fast path, a branch a bound, all taken
-        // the same way. Anything else (a sentinel, or a refusal) goes the
-        // constructors' way, out of line.
-        let usual = Direction::RANGE.contains(&direction)
-            && HorizontalSpeed::RANGE.contains(&speed)
-            && VerticalSpeed::RANGE.contains(&vertical)
+        // Inside every range: the fast path, one compare and branch a
+        // field, all taken the same way. The tests may refuse more than the
+        // ranges do (−0, say), never less: whatever they refuse (a sentinel,
+        // a refusal, −0) goes the constructors' way, out of line, which
+        // gives the same bytes or the error.
+        let offsets = [baro, geo, height].map(|m| m + Altitude::OFFSET_METRES);
+        let usual = below(direction, *Direction::RANGE.end())
+            && below(speed, *HorizontalSpeed::RANGE.end())
+            && below(vertical.abs(), *VerticalSpeed::RANGE.end())
             && Angle::encodable_latitude(v.latitude)
             && Angle::encodable_longitude(v.longitude)
-            && Altitude::RANGE.contains(&baro)
-            && Altitude::RANGE.contains(&geo)
-            && Altitude::RANGE.contains(&height)
-            && TenthsAfterHour::RANGE.contains(&seconds);
+            // m in [−1000, 31767.5] exactly when m + 1000 in binary32 is in
+            // [0, 32767.5]: below −1000 the sum is exact and negative, and
+            // above the range it is above 32767.5 (exact up to 32768).
+            && offsets.iter().all(|&y| below(y, *Altitude::RANGE.end() + Altitude::OFFSET_METRES))
+            && below(seconds, *TenthsAfterHour::RANGE.end());
         if !usual {
             return Self::from_unusual_values(v);
         }
@@ -405,9 +406,9 @@ impl Location {
             .with_speed_vertical(VerticalSpeed::from_in_range(vertical))
             .with_latitude(Angle::from_in_range(v.latitude))
             .with_longitude(Angle::from_in_range(v.longitude))
-            .with_altitude_baro(Altitude::from_in_range(baro))
-            .with_altitude_geo(Altitude::from_in_range(geo))
-            .with_height(Altitude::from_in_range(height))
+            .with_altitude_baro(Altitude::from_offset_metres(offsets[0]))
+            .with_altitude_geo(Altitude::from_offset_metres(offsets[1]))
+            .with_height(Altitude::from_offset_metres(offsets[2]))
             .with_horiz_accuracy(v.horiz_accuracy)
             .with_vert_accuracy(v.vert_accuracy)
             .with_baro_accuracy(v.baro_accuracy)
@@ -529,6 +530,14 @@ impl LocationValues {
             ts_accuracy: TimestampAccuracy::from_wire(get_bits(b, field::TS_ACCURACY)),
         }
     }
+}
+
+/// `0 ≤ x ≤ max` for a positive `max`, from the bits: positive binary32
+/// values order as their bit patterns, and every other one (a negative
+/// value, −0 included, or a NaN) has the sign bit or lies above +∞.
+#[inline(always)]
+fn below(x: f32, max: f32) -> bool {
+    x.to_bits() <= max.to_bits()
 }
 
 /// [`LocationValues::decode`]'s refusal, out of line.

@@ -30,6 +30,10 @@ pub(crate) fn round_nonnegative_f32(x: f32) -> i32 {
     if cfg!(target_arch = "arm") { round_nonnegative_f32_truncating(x) } else { round_nonnegative_f32_magic(x) }
 }
 
+/// ½ − 2⁻²⁵: the one binary32 y ≥ 0 where `trunc(y + ½)` (the sum in
+/// binary32) is not `roundf(y)`: the sum rounds up to 1.
+pub(crate) const BELOW_HALF: u32 = 0x3EFF_FFFF;
+
 /// 2^23: added to a binary32 in [0, 2^23), it leaves the value rounded to an
 /// integer (ties to even, the FPU's default mode) in the low significand bits.
 const ROUNDING_F32: f32 = 8_388_608.0;
@@ -390,8 +394,17 @@ impl Altitude {
         // conversion instead of the magic-number rounding and its tie test;
         // `altitude_rounding_is_roundf` holds it at every float near −1000
         // and at every half step.
-        Self(((metres + 1000.0) / 0.5 + 0.5) as u16)
+        Self::from_offset_metres(metres + Self::OFFSET_METRES)
     }
+
+    /// [`Altitude::from_in_range`] of `m + 1000` (in [0, 32767.5]).
+    #[inline(always)]
+    pub(crate) fn from_offset_metres(offset: f32) -> Self {
+        Self((offset / 0.5 + 0.5) as u16)
+    }
+
+    /// `m + 1000`: the metres above the lowest encodable altitude.
+    pub(crate) const OFFSET_METRES: f32 = -Self::MIN_METRES;
 
     /// The raw value.
     pub const fn from_raw(raw: u16) -> Self {
@@ -599,7 +612,10 @@ impl Direction {
     pub(crate) fn from_in_range(degrees: f32) -> Self {
         // 0..=360, then 360 → 0; no branch: selects the compiler turns into
         // conditional moves.
-        let rounded = round_nonnegative_f32(degrees);
+        // roundf(d) = trunc(d + ½) for d ≥ 0, the sum in binary32, but at
+        // d = ½ − 2⁻²⁵, whose sum rounds up to 1 (see `altitude_rounding_is_roundf`'s
+        // argument in `Altitude::from_in_range`).
+        let rounded = i32::from((degrees + 0.5) as u16) - i32::from(degrees.to_bits() == BELOW_HALF);
         let rounded = if rounded == 360 { 0 } else { rounded };
         let west = rounded >= 180;
         Self { raw: (rounded - if west { 180 } else { 0 }) as u8, west }
@@ -830,6 +846,28 @@ mod tests {
             let seconds = TenthsAfterHour::from_raw(raw).seconds();
             assert_eq!(seconds.map(f32::to_bits), (raw != 0xFFFF).then_some(division.to_bits()), "raw {raw}");
         }
+    }
+
+    /// Direction's `trunc(d + ½)`, but at ½ − 2⁻²⁵, is `roundf(d)`: at every
+    /// binary32 from ¼ to 2 (below ¼ the sum stays under ¾; from 1 up it
+    /// cannot cross an integer) and within three ulps of every half degree.
+    #[test]
+    fn direction_rounding_is_roundf() {
+        let reference = |d: f32| match d.round() as u16 {
+            360 => (0, false),
+            r if r >= 180 => ((r - 180) as u8, true),
+            r => (r as u8, false),
+        };
+        let low = (0.25f32.to_bits()..=2.0f32.to_bits()).map(f32::from_bits);
+        let halves = (0..=720u32).flat_map(|n| {
+            let tie = n as f32 * 0.5;
+            (-3..=3).map(move |k| f32::from_bits(tie.to_bits().wrapping_add_signed(k)))
+        });
+        for d in low.chain(halves).filter(|d| Direction::RANGE.contains(d)) {
+            let ours = Direction::from_degrees(d).unwrap();
+            assert_eq!((ours.raw(), ours.west()), reference(d), "{d}");
+        }
+        assert_eq!(Direction::from_degrees(f32::from_bits(BELOW_HALF)).unwrap().raw(), 0);
     }
 
     /// Altitude's `trunc(y + ½)` is `roundf(y)`: at every binary32 in
