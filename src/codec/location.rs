@@ -369,9 +369,11 @@ impl Location {
     /// [`Angle::latitude`], …): what `encodeLocationMessage` does. A field's
     /// sentinel encodes as "unknown"; the reserved bits are zero.
     ///
-    /// All nine values are checked first, with one branch for the lot; the
-    /// error, when there is one, is the constructors' for the first refused
-    /// field in wire order (direction, speeds, latitude, longitude,
+    /// All nine values are checked first (one integer compare each), and
+    /// then rounded and written without a second check. A sentinel or a
+    /// refused value takes the constructors' way instead: the same bytes,
+    /// and the error, when there is one, is the constructors' for the first
+    /// refused field in wire order (direction, speeds, latitude, longitude,
     /// altitudes, height, timestamp).
     #[inline]
     pub fn from_values(values: &LocationValues) -> Result<Self, EncodeError> {
@@ -540,6 +542,17 @@ fn below(x: f32, max: f32) -> bool {
     x.to_bits() <= max.to_bits()
 }
 
+// `from_values` tests each range as `below(x, end)` (`below(|v|, end)` for
+// vertical speed, `below(m + 1000, end + 1000)` for an altitude): the ranges
+// must start where those tests assume.
+const _: () = assert!(
+    *Direction::RANGE.start() == 0.0
+        && *HorizontalSpeed::RANGE.start() == 0.0
+        && *VerticalSpeed::RANGE.start() == -*VerticalSpeed::RANGE.end()
+        && *Altitude::RANGE.start() == -Altitude::OFFSET_METRES
+        && *TenthsAfterHour::RANGE.start() == 0.0
+);
+
 /// [`LocationValues::decode`]'s refusal, out of line.
 #[cold]
 #[inline(never)]
@@ -614,27 +627,6 @@ mod tests {
     fn location(mut b: Bytes) -> Location {
         b[0] = (b[0] & 0x0F) | (MESSAGE_TYPE << 4);
         Location::decode(&b).unwrap()
-    }
-
-    /// What `from_values` must equal: the constructors, field by field.
-    fn by_constructors(v: &LocationValues) -> Result<Location, EncodeError> {
-        Ok(Location::default()
-            .with_status(v.status)
-            .with_height_type(v.height_type)
-            .with_direction(Direction::from_degrees(v.direction.wire())?)
-            .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(v.speed_horizontal.wire())?)
-            .with_speed_vertical(VerticalSpeed::from_metres_per_second(v.speed_vertical.wire())?)
-            .with_latitude(Angle::latitude("latitude", v.latitude)?)
-            .with_longitude(Angle::longitude("longitude", v.longitude)?)
-            .with_altitude_baro(Altitude::from_metres("altitude_baro", v.altitude_baro.wire())?)
-            .with_altitude_geo(Altitude::from_metres("altitude_geo", v.altitude_geo.wire())?)
-            .with_height(Altitude::from_metres("height", v.height.wire())?)
-            .with_horiz_accuracy(v.horiz_accuracy)
-            .with_vert_accuracy(v.vert_accuracy)
-            .with_baro_accuracy(v.baro_accuracy)
-            .with_speed_accuracy(v.speed_accuracy)
-            .with_timestamp(TenthsAfterHour::from_seconds(v.timestamp.wire())?)
-            .with_ts_accuracy(v.ts_accuracy))
     }
 
     /// A binary32 a field accepts: inside its range (its ends and halves
@@ -794,11 +786,12 @@ mod tests {
             );
         }
 
-        /// `from_values` is the nine unit constructors and the setters:
-        /// the same bytes, or the same error, for any values at all.
+        /// `from_values` is the nine unit constructors and the setters
+        /// (its out-of-line path, which takes every value there): the same
+        /// bytes, or the same error, for any values at all.
         #[test]
         fn from_values_is_the_constructors(v in location_values()) {
-            prop_assert_eq!(Location::from_values(&v), by_constructors(&v));
+            prop_assert_eq!(Location::from_values(&v), Location::from_unusual_values(&v));
         }
 
         /// A decoded Location's values encode back to themselves whenever
