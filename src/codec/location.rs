@@ -278,7 +278,7 @@ impl Location {
 ///
 /// Each value is bit for bit the reference's `decodeLocationMessage`:
 /// latitude and longitude `raw / 1e7` in binary64, everything else in
-/// binary32, an unknown value as the field's sentinel ([`Reading`]).
+/// binary32, an unknown value as the field's sentinel ([`crate::Reading`]).
 ///
 /// ```
 /// use ridx::*;
