@@ -21,11 +21,14 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+
+#[path = "../examples/support/codec_inputs.rs"]
+mod codec_inputs;
+use codec_inputs::{LOCATION, PACK_9, encode_by_constructors, unhex};
 use ridx::wire::Bytes;
 use ridx::{
-    Altitude, Angle, Authentication, BasicId, Direction, EncodeError, HorizontalSpeed, Location, LocationReserved,
-    LocationValues, Message, MessagePack, OperatorId, PackMode, PackView, SelfId, System, TenthsAfterHour,
-    VerticalSpeed,
+    Authentication, BasicId, Location, LocationReserved, LocationValues, Message, MessagePack, OperatorId, PackMode,
+    PackView, SelfId, System,
 };
 
 /// Materialises `value` in memory and hands it to `black_box` by reference.
@@ -34,36 +37,17 @@ fn keep<T>(value: T) {
     black_box(&value);
 }
 
-fn unhex(s: &str) -> Vec<u8> {
-    (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).expect("hex")).collect()
-}
-
 fn message(s: &str) -> Bytes {
     unhex(s).try_into().expect("25 bytes")
 }
 
 // One non-trivial round-trip vector per message type.
 const BASIC_ID: &str = "02144039666151505a7836374a41214b346d5935515f000000";
-const LOCATION: &str = "12e1a7fe845cddd1eb6ed1b4b6ffffffffffff2c33633e0d00";
 const AUTH_PAGE_0: &str = "222009e0ffffffff03ee544febb1234bfae82abc3a31d53d16";
 const AUTH_PAGE_N: &str = "22117c0c4c607494c201b7444dbfcbf7119b9ee4c5993b8299";
 const SELF_ID: &str = "32033524323433496b38403430424d36303039643433393147";
 const SYSTEM: &str = "4204ffffffffffd1496bc56902d007d0077cd0072f0e660a00";
 const OPERATOR_ID: &str = "52c764543445446b335f3a61767e433730513836332e000000";
-/// A 9-message pack that the strict (reference) rules accept.
-const PACK_9: &str = concat!(
-    "f21909",
-    "22aa541e9253250ee02467000000000000000000000000000032",
-    "fb3138455156535a714f672f2646543943466e313939723022",
-    "3896f5459eee144031086c688e9ce6c2623fafc46618d57d42",
-    "047cf1672affffffff3b1fe455c128b45048ea000000000052",
-    "003078416e46416b4972344b4856354b3a34395c3300000012",
-    "221200008348dafa10bf1f11687014b1a9301858a5330f0002",
-    "1336474a354f484b57784630616e3239515745550000000022",
-    "5c9bf30c582df33e88f66d58ac973d386d1d66d1ca92221d02",
-    "325b38346b34454433533230482a524a3700000000000000",
-);
-
 /// Decode with the type's own decoder and with `Message::decode`; encode
 /// with the type's own encoder and with `Message::encode`.
 macro_rules! bench_type {
@@ -139,31 +123,6 @@ struct AccessorValues {
     speed_accuracy: u8,
     timestamp_s: Option<f32>,
     ts_accuracy: u8,
-}
-
-/// The work `encodeLocationMessage` does, field by field: every physical
-/// value range-checked and rounded by its unit constructor, then written by
-/// its setter.
-#[inline(always)]
-fn encode_by_constructors(p: &LocationValues) -> Result<Bytes, EncodeError> {
-    Ok(Location::default()
-        .with_status(p.status)
-        .with_height_type(p.height_type)
-        .with_direction(Direction::from_degrees(p.direction.wire())?)
-        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(p.speed_horizontal.wire())?)
-        .with_speed_vertical(VerticalSpeed::from_metres_per_second(p.speed_vertical.wire())?)
-        .with_latitude(Angle::latitude("latitude", p.latitude)?)
-        .with_longitude(Angle::longitude("longitude", p.longitude)?)
-        .with_altitude_baro(Altitude::from_metres("altitude_baro", p.altitude_baro.wire())?)
-        .with_altitude_geo(Altitude::from_metres("altitude_geo", p.altitude_geo.wire())?)
-        .with_height(Altitude::from_metres("height", p.height.wire())?)
-        .with_horiz_accuracy(p.horiz_accuracy)
-        .with_vert_accuracy(p.vert_accuracy)
-        .with_baro_accuracy(p.baro_accuracy)
-        .with_speed_accuracy(p.speed_accuracy)
-        .with_timestamp(TenthsAfterHour::from_seconds(p.timestamp.wire())?)
-        .with_ts_accuracy(p.ts_accuracy)
-        .encode())
 }
 
 /// Every field of a decoded Location as a physical value or a code, one
