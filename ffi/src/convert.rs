@@ -43,28 +43,30 @@ pub fn encode_basic_id(d: &ODID_BasicID_data) -> Result<Bytes, EncodeError> {
     Ok(BasicId::new(id_type, ua_type, uas_id).encode())
 }
 
-/// `encodeLocationMessage`, every range of `../vectors/README.md`: the
-/// codes checked here, the physical values by [`Location::from_values`].
+/// `encodeLocationMessage`, every range of `../vectors/README.md`, by the
+/// unit constructors one field after the other. Not `Location::from_values`:
+/// its fast path beside its constructor fallback would add 1.2 KB to the
+/// library's flash on a Cortex-M4F (24,889 → 26,078 bytes, `.ci/ffi`'s
+/// footprint link) for fewer instructions on x86.
 pub fn encode_location(d: &ODID_Location_data) -> Result<Bytes, EncodeError> {
-    let values = LocationValues {
-        latitude: d.Latitude,
-        longitude: d.Longitude,
-        direction: DirectionReading::new(d.Direction),
-        speed_horizontal: HorizontalSpeedReading::new(d.SpeedHorizontal),
-        speed_vertical: VerticalSpeedReading::new(d.SpeedVertical),
-        altitude_baro: AltitudeReading::new(d.AltitudeBaro),
-        altitude_geo: AltitudeReading::new(d.AltitudeGeo),
-        height: AltitudeReading::new(d.Height),
-        timestamp: TimestampReading::new(d.TimeStamp),
-        status: Status::try_from_i64(int(d.Status))?,
-        height_type: HeightType::try_from_i64(int(d.HeightType))?,
-        horiz_accuracy: HorizontalAccuracy::try_from_i64(int(d.HorizAccuracy))?,
-        vert_accuracy: VerticalAccuracy::try_from_i64(int(d.VertAccuracy))?,
-        baro_accuracy: VerticalAccuracy::try_from_i64(int(d.BaroAccuracy))?,
-        speed_accuracy: SpeedAccuracy::try_from_i64(int(d.SpeedAccuracy))?,
-        ts_accuracy: TimestampAccuracy::try_from_i64(int(d.TSAccuracy))?,
-    };
-    Ok(Location::from_values(&values)?.encode())
+    Ok(Location::default()
+        .with_status(Status::try_from_i64(int(d.Status))?)
+        .with_height_type(HeightType::try_from_i64(int(d.HeightType))?)
+        .with_direction(Direction::from_degrees(d.Direction)?)
+        .with_speed_horizontal(HorizontalSpeed::from_metres_per_second(d.SpeedHorizontal)?)
+        .with_speed_vertical(VerticalSpeed::from_metres_per_second(d.SpeedVertical)?)
+        .with_latitude(Angle::latitude("latitude", d.Latitude)?)
+        .with_longitude(Angle::longitude("longitude", d.Longitude)?)
+        .with_altitude_baro(Altitude::from_metres("altitude_baro", d.AltitudeBaro)?)
+        .with_altitude_geo(Altitude::from_metres("altitude_geo", d.AltitudeGeo)?)
+        .with_height(Altitude::from_metres("height", d.Height)?)
+        .with_horiz_accuracy(HorizontalAccuracy::try_from_i64(int(d.HorizAccuracy))?)
+        .with_vert_accuracy(VerticalAccuracy::try_from_i64(int(d.VertAccuracy))?)
+        .with_baro_accuracy(VerticalAccuracy::try_from_i64(int(d.BaroAccuracy))?)
+        .with_speed_accuracy(SpeedAccuracy::try_from_i64(int(d.SpeedAccuracy))?)
+        .with_timestamp(TenthsAfterHour::from_seconds(d.TimeStamp)?)
+        .with_ts_accuracy(TimestampAccuracy::try_from_i64(int(d.TSAccuracy))?)
+        .encode())
 }
 
 /// `encodeAuthMessage`: AuthType 0..15, DataPage < 16; page 0 also
