@@ -287,32 +287,81 @@ pub fn sizes(intervals_s: &[f64], as_json: bool) -> Result<String, String> {
 }
 
 /// One aircraft's messages from a command-line argument: hex of a pack, hex
-/// of single messages separated by commas, or the path of a JSON file of
-/// decoded messages (an array, one object per line, or a pack object).
+/// of single messages separated by commas, the path of a JSON file of
+/// decoded messages (an array, one object per line, or a pack object), or
+/// `-` for standard input holding either (what `ridx decode` prints, or hex
+/// separated by commas or lines).
 pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
+    if argument == "-" {
+        let text = read_standard_input(STDIN_LIMIT_BYTES)?;
+        let name = "standard input";
+        let looks_like_json = matches!(text.trim_start().as_bytes().first(), Some(b'[' | b'{'));
+        return if looks_like_json { messages_of_json(name, &text) } else { messages_of_hex(&text) };
+    }
     let path = std::path::Path::new(argument);
     if path.is_file() {
         let text = std::fs::read_to_string(path).map_err(|e| std::format!("{argument}: {e}"))?;
-        let values: Vec<Value> = match json_input::parse(&text) {
-            Ok(Value::Array(items)) => items,
-            Ok(v) => std::vec![v],
-            Err(_) => text
-                .lines()
-                .filter(|l| !l.trim().is_empty())
-                .map(json_input::parse)
-                .collect::<Result<_, _>>()
-                .map_err(|e| std::format!("{argument}: {e}"))?,
-        };
-        let mut messages = Vec::new();
-        for v in values {
-            let bytes =
-                encode_value(&v, false).map_err(|f| std::format!("{argument}: {}", failure_json(&f).message))?;
-            messages.extend(messages_of(&bytes).map_err(|e| std::format!("{argument}: {e}"))?);
-        }
-        return Ok(messages);
+        return messages_of_json(argument, &text);
     }
+    messages_of_hex(argument)
+}
+
+/// Both aircraft of `ridx unmac A B`; at most one of them can be `-`
+/// (standard input is read once).
+pub fn pair_messages(a: &str, b: &str) -> Result<(Vec<Message>, Vec<Message>), String> {
+    if a == "-" && b == "-" {
+        return Err("A and B are both `-`: standard input holds one aircraft; give the other as hex or a file".into());
+    }
+    Ok((aircraft_messages(a)?, aircraft_messages(b)?))
+}
+
+/// The most `ridx unmac -` reads from standard input: 1 MiB, some 20,000
+/// messages as `ridx decode` prints them, far more than one aircraft sends.
+pub const STDIN_LIMIT_BYTES: u64 = 1 << 20;
+
+/// Standard input as UTF-8 text, refused past `limit` bytes (never buffered
+/// beyond it).
+fn read_standard_input(limit: u64) -> Result<String, String> {
+    use std::io::Read as _;
+    let mut bytes = Vec::new();
+    std::io::stdin().lock().take(limit + 1).read_to_end(&mut bytes).map_err(|e| std::format!("standard input: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(std::format!("standard input: more than {limit} bytes (the limit for one aircraft's messages)"));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        std::format!(
+            "standard input: not UTF-8 text (byte {} at offset {})",
+            e.as_bytes()[e.utf8_error().valid_up_to()],
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// The messages of JSON text from `source`: an array, one object per line,
+/// or a pack object, each encoded and decoded again.
+fn messages_of_json(source: &str, text: &str) -> Result<Vec<Message>, String> {
+    let values: Vec<Value> = match json_input::parse(text) {
+        Ok(Value::Array(items)) => items,
+        Ok(v) => std::vec![v],
+        Err(_) => text
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(json_input::parse)
+            .collect::<Result<_, _>>()
+            .map_err(|e| std::format!("{source}: {e}"))?,
+    };
     let mut messages = Vec::new();
-    for part in argument.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+    for v in values {
+        let bytes = encode_value(&v, false).map_err(|f| std::format!("{source}: {}", failure_json(&f).message))?;
+        messages.extend(messages_of(&bytes).map_err(|e| std::format!("{source}: {e}"))?);
+    }
+    Ok(messages)
+}
+
+/// The messages of hex separated by commas or line breaks.
+fn messages_of_hex(text: &str) -> Result<Vec<Message>, String> {
+    let mut messages = Vec::new();
+    for part in text.split([',', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
         let bytes = hex::parse(part).map_err(|e| std::format!("{part:?} is neither a file nor hex ({e})"))?;
         messages.extend(messages_of(&bytes).map_err(|e| std::format!("{part}: {e}"))?);
     }
@@ -339,7 +388,7 @@ pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result
         }
         params.default_interval_s = dt;
     }
-    let (ma, mb) = (aircraft_messages(a)?, aircraft_messages(b)?);
+    let (ma, mb) = pair_messages(a, b)?;
     let first_location = ma.iter().find_map(|m| match m {
         Message::Location(l) => Some(*l),
         _ => None,

@@ -46,7 +46,8 @@ enum Command {
     },
     /// The uNMAC radius of two aircraft per profile, from their messages.
     Unmac {
-        /// Aircraft A: hex of a pack, hex messages separated by commas, or a JSON file of decoded messages.
+        /// Aircraft A: hex of a pack, hex messages separated by commas, a JSON file of decoded messages,
+        /// or `-` for either on standard input (hex lines, or the JSON lines `ridx decode` prints).
         a: String,
         /// Aircraft B, as A.
         b: String,

@@ -146,7 +146,7 @@ pub fn unmac_with_policy(
         }
         params.default_interval_s = dt;
     }
-    let (ma, mb) = (crate::aircraft_messages(a)?, crate::aircraft_messages(b)?);
+    let (ma, mb) = crate::pair_messages(a, b)?;
     let (ta, tb) = (tracked(&ma, [0x02, 0, 0, 0, 0, 0x0A]), tracked(&mb, [0x02, 0, 0, 0, 0, 0x0B]));
     let (Some(aa), Some(ab)) = (ta.aircraft().next(), tb.aircraft().next()) else {
         return Err("an aircraft has no decodable message".into());

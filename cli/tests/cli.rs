@@ -164,6 +164,36 @@ fn unmac_prints_every_profile() {
     assert_eq!(v["profiles"]["remote_id"]["mobility_m"], 2.5);
 }
 
+/// `-` reads one aircraft from standard input, as the JSON lines `ridx
+/// decode` prints or as hex lines, with the same result as the hex argument;
+/// both `-`, more than 1 MiB or bytes that are not text are refused.
+#[test]
+fn unmac_reads_one_aircraft_from_standard_input() {
+    let (demo, _) = ridx(&[], "");
+    let pack_json = demo.lines().last().unwrap().to_string();
+    let (a, _) = ridx(&["encode"], &pack_json);
+    let (b, _) = ridx(&["encode"], &pack_json.replace("50.8634286", "50.8640286"));
+    let (a, b) = (a.trim(), b.trim());
+    let (by_argument, ok) = ridx(&["unmac", a, b, "--json"], "");
+    assert!(ok, "{by_argument}");
+    let (json_on_stdin, ok) = ridx(&["unmac", "-", b, "--json"], &(pack_json.clone() + "\n"));
+    assert!(ok, "{json_on_stdin}");
+    assert_eq!(json_on_stdin, by_argument);
+    let (hex_on_stdin, ok) = ridx(&["unmac", a, "-", "--json"], &format!("\n{b}\n"));
+    assert!(ok, "{hex_on_stdin}");
+    assert_eq!(hex_on_stdin, by_argument);
+    // The demo's messages one per line (all but its last line, the pack): the same aircraft.
+    let lines: Vec<&str> = demo.lines().collect();
+    let (lines_on_stdin, ok) = ridx(&["unmac", "-", b, "--json"], &(lines[..lines.len() - 1].join("\n") + "\n"));
+    assert!(ok, "{lines_on_stdin}");
+    assert_eq!(lines_on_stdin, by_argument);
+
+    assert!(!ridx(&["unmac", "-", "-"], &pack_json).1, "stdin holds one aircraft");
+    let limit = ridx_cli::STDIN_LIMIT_BYTES as usize;
+    assert!(!ridx(&["unmac", "-", b], &" ".repeat(limit + 1)).1, "over the limit");
+    assert!(ridx(&["unmac", "-", b], &(" ".repeat(limit - a.len() - 1) + a + "\n")).1, "at the limit");
+}
+
 /// A lenient pack that declares more messages than it holds is reported as
 /// truncated with what it held, and `encode` gives back only those bytes:
 /// no zero slot is made up (issue 10).
