@@ -296,14 +296,14 @@ pub fn aircraft_messages(argument: &str) -> Result<Vec<Message>, String> {
         let text = read_standard_input(STDIN_LIMIT_BYTES)?;
         let name = "standard input";
         let looks_like_json = matches!(text.trim_start().as_bytes().first(), Some(b'[' | b'{'));
-        return if looks_like_json { messages_of_json(name, &text) } else { messages_of_hex(&text) };
+        return if looks_like_json { messages_of_json(name, &text) } else { messages_of_hex(Some(name), &text) };
     }
     let path = std::path::Path::new(argument);
     if path.is_file() {
         let text = std::fs::read_to_string(path).map_err(|e| std::format!("{argument}: {e}"))?;
         return messages_of_json(argument, &text);
     }
-    messages_of_hex(argument)
+    messages_of_hex(None, argument)
 }
 
 /// Both aircraft of `ridx unmac A B`; at most one of them can be `-`
@@ -358,11 +358,15 @@ fn messages_of_json(source: &str, text: &str) -> Result<Vec<Message>, String> {
     Ok(messages)
 }
 
-/// The messages of hex separated by commas or line breaks.
-fn messages_of_hex(text: &str) -> Result<Vec<Message>, String> {
+/// The messages of hex separated by commas or line breaks, from `source`
+/// (standard input), or from an argument that is not a file.
+fn messages_of_hex(source: Option<&str>, text: &str) -> Result<Vec<Message>, String> {
     let mut messages = Vec::new();
     for part in text.split([',', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
-        let bytes = hex::parse(part).map_err(|e| std::format!("{part:?} is neither a file nor hex ({e})"))?;
+        let bytes = hex::parse(part).map_err(|e| match source {
+            Some(source) => std::format!("{source}: {part:?} is not hex ({e})"),
+            None => std::format!("{part:?} is neither a file nor hex ({e})"),
+        })?;
         messages.extend(messages_of(&bytes).map_err(|e| std::format!("{part}: {e}"))?);
     }
     Ok(messages)

@@ -189,6 +189,7 @@ fn unmac_reads_one_aircraft_from_standard_input() {
     assert_eq!(lines_on_stdin, by_argument);
 
     assert!(!ridx(&["unmac", "-", "-"], &pack_json).1, "stdin holds one aircraft");
+    assert!(!ridx(&["unmac", "-", b], "zz\n").1, "not hex");
     let limit = ridx_cli::STDIN_LIMIT_BYTES as usize;
     assert!(!ridx(&["unmac", "-", b], &" ".repeat(limit + 1)).1, "over the limit");
     assert!(ridx(&["unmac", "-", b], &(" ".repeat(limit - a.len() - 1) + a + "\n")).1, "at the limit");
