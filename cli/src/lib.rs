@@ -316,7 +316,9 @@ pub fn pair_messages(a: &str, b: &str) -> Result<(Vec<Message>, Vec<Message>), S
 }
 
 /// The most `ridx unmac -` reads from standard input: 1 MiB, some 20,000
-/// messages as `ridx decode` prints them, far more than one aircraft sends.
+/// messages as hex lines (51 bytes each) or 2,400 Locations as the JSON
+/// lines `ridx decode` prints (429 bytes each), far more than one aircraft
+/// sends.
 pub const STDIN_LIMIT_BYTES: u64 = 1 << 20;
 
 /// Standard input as UTF-8 text, refused past `limit` bytes (never buffered

@@ -166,7 +166,8 @@ fn unmac_prints_every_profile() {
 
 /// `-` reads one aircraft from standard input, as the JSON lines `ridx
 /// decode` prints or as hex lines, with the same result as the hex argument;
-/// both `-`, more than 1 MiB or bytes that are not text are refused.
+/// both `-`, text that is not hex and a valid aircraft padded past 1 MiB are
+/// refused, the same padded to exactly 1 MiB is not.
 #[test]
 fn unmac_reads_one_aircraft_from_standard_input() {
     let (demo, _) = ridx(&[], "");
@@ -191,7 +192,8 @@ fn unmac_reads_one_aircraft_from_standard_input() {
     assert!(!ridx(&["unmac", "-", "-"], &pack_json).1, "stdin holds one aircraft");
     assert!(!ridx(&["unmac", "-", b], "zz\n").1, "not hex");
     let limit = ridx_cli::STDIN_LIMIT_BYTES as usize;
-    assert!(!ridx(&["unmac", "-", b], &" ".repeat(limit + 1)).1, "over the limit");
+    // Valid input either way: only the length decides.
+    assert!(!ridx(&["unmac", "-", b], &(" ".repeat(limit - a.len()) + a + "\n")).1, "one byte over the limit");
     assert!(ridx(&["unmac", "-", b], &(" ".repeat(limit - a.len() - 1) + a + "\n")).1, "at the limit");
 }
 
