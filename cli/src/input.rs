@@ -237,15 +237,73 @@ pub fn inputs<'a, R: BufRead + 'a>(
 }
 
 /// A capture reader on the file at `path`, or on standard input for `-`.
+///
+/// With `follow`, a regular file is read like `tail -f`: at its end the
+/// reader waits for the file to grow ([`Follow`]) instead of ending. A pipe
+/// or a FIFO ends when its writer closes it, `follow` or not.
+///
+/// The reader asks the source for more bytes only when the record at hand
+/// is incomplete (`CaptureReader`'s own buffer, no read-ahead), so on a pipe
+/// every record is handed back as soon as its last byte has arrived.
 pub fn open_capture(
     path: &std::path::Path,
+    follow: bool,
 ) -> Result<ridx::capture::CaptureReader<Box<dyn io::Read>>, ridx::capture::CaptureError> {
     let source: Box<dyn io::Read> = if path == std::path::Path::new("-") {
         Box::new(io::stdin().lock())
     } else {
-        Box::new(std::fs::File::open(path)?)
+        let file = std::fs::File::open(path)?;
+        if follow && file.metadata()?.is_file() { Box::new(Follow::new(file)) } else { Box::new(file) }
     };
     ridx::capture::CaptureReader::from_reader(source)
+}
+
+/// How long [`Follow`] sleeps at the end of the file before it looks again.
+pub const FOLLOW_POLL: std::time::Duration = std::time::Duration::from_millis(2);
+
+/// A growing file read like `tail -f`: a read at the end of the file waits
+/// ([`FOLLOW_POLL`] at a time) until the file has more bytes, so it never
+/// returns 0. It ends only with an I/O error (or the process).
+#[derive(Debug)]
+pub struct Follow<R> {
+    inner: R,
+    poll: std::time::Duration,
+}
+
+impl<R> Follow<R> {
+    /// Follows `inner`, polling every [`FOLLOW_POLL`].
+    pub fn new(inner: R) -> Self {
+        Follow { inner, poll: FOLLOW_POLL }
+    }
+}
+
+impl<R: io::Read> io::Read for Follow<R> {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        if buf.is_empty() {
+            return Ok(0);
+        }
+        loop {
+            match self.inner.read(buf) {
+                Ok(0) => std::thread::sleep(self.poll),
+                other => return other,
+            }
+        }
+    }
+}
+
+/// Whether standard output is a regular file: output to anything else (a
+/// terminal, a pipe, a FIFO, a socket) is flushed after every record.
+pub fn stdout_is_regular_file() -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        let Ok(fd) = io::stdout().as_fd().try_clone_to_owned() else { return false };
+        std::fs::File::from(fd).metadata().map(|m| m.is_file()).unwrap_or(false)
+    }
+    #[cfg(not(unix))]
+    {
+        false
+    }
 }
 
 #[cfg(test)]

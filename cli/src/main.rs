@@ -70,7 +70,11 @@ enum Command {
     /// or one summary per aircraft with --aircraft.
     Capture {
         /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
+        /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
         file: std::path::PathBuf,
+        /// Follow a growing file like `tail -f`: at its end, wait for more records instead of stopping.
+        #[arg(long)]
+        follow: bool,
         /// Print one summary per aircraft (tracker) instead of the frames.
         #[arg(long)]
         aircraft: bool,
@@ -212,11 +216,11 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Capture { file, aircraft, json, policy, trusted_keys } => {
+        Command::Capture { file, follow, aircraft, json, policy, trusted_keys } => {
             let trust = cli::trust::policy_from_name(&policy)
                 .and_then(|p| Ok((p, cli::trust::trust_from_key_file(trusted_keys.as_deref())?)));
             match trust {
-                Ok((policy, trust)) => capture(&file, aircraft, json, &trust, policy),
+                Ok((policy, trust)) => capture(&file, follow, aircraft, json, &trust, policy),
                 Err(e) => {
                     eprintln!("ridx capture: {e}");
                     ExitCode::from(2)
@@ -262,6 +266,7 @@ const ERRORS_SHOWN: u64 = 10;
 
 fn capture(
     path: &std::path::Path,
+    follow: bool,
     by_aircraft: bool,
     json: bool,
     trust: &ridx::trust::Trust,
@@ -269,7 +274,7 @@ fn capture(
 ) -> ExitCode {
     use std::io::IsTerminal;
 
-    let mut reader = match cli::input::open_capture(path) {
+    let mut reader = match cli::input::open_capture(path, follow) {
         Ok(reader) => reader,
         Err(e) => {
             eprintln!("ridx capture: {}: {e}", path.display());
@@ -277,7 +282,7 @@ fn capture(
         }
     };
     let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
-    let progress = (size > PROGRESS_BAR_BYTES && std::io::stderr().is_terminal()).then(|| {
+    let progress = (!follow && size > PROGRESS_BAR_BYTES && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(size);
         if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {bytes}/{total_bytes} {eta}") {
             bar.set_style(style);
@@ -286,6 +291,9 @@ fn capture(
     });
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
+    // A line goes out as soon as its record is complete unless the output
+    // is a regular file (where only the throughput matters).
+    let flush_each = !cli::input::stdout_is_regular_file();
     let mut tracker = ridx::tracker::Tracker::new();
     let mut last_time = 0.0;
     let mut errors = 0u64;
@@ -315,7 +323,7 @@ fn capture(
                 tracker.receive_frame(last_time, &frame);
             }
         } else if let Some(line) = cli::capture_line(&packet)
-            && let Err(e) = writeln!(out, "{line}")
+            && let Err(e) = writeln!(out, "{line}").and_then(|()| if flush_each { out.flush() } else { Ok(()) })
         {
             if e.kind() == std::io::ErrorKind::BrokenPipe {
                 return ExitCode::SUCCESS;

@@ -793,4 +793,56 @@ mod tests {
         let error = CaptureReader::from_reader(&[0xD4, 0xC3, 0xB2, 0xA1, 2, 0][..]).unwrap_err();
         assert!(matches!(error, CaptureError::Truncated { have: 6 }), "{error:?}");
     }
+
+    /// A source that hands out one chunk per read and counts the reads.
+    struct Chunks {
+        chunks: Vec<Vec<u8>>,
+        reads: std::rc::Rc<core::cell::Cell<usize>>,
+    }
+
+    impl Read for Chunks {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            self.reads.set(self.reads.get() + 1);
+            if self.chunks.is_empty() {
+                return Ok(0);
+            }
+            let chunk = self.chunks.remove(0);
+            assert!(chunk.len() <= buf.len());
+            buf[..chunk.len()].copy_from_slice(&chunk);
+            Ok(chunk.len())
+        }
+    }
+
+    /// A packet is handed back as soon as its record is complete: the
+    /// reader does not read the next chunk (on a pipe: wait for the next
+    /// record) first.
+    #[test]
+    fn no_read_ahead() {
+        let mut header = Vec::new();
+        header.extend(0xA1B2_C3D4u32.to_le_bytes());
+        header.extend([2u16, 4].iter().flat_map(|v| v.to_le_bytes()));
+        header.extend([0u32, 0, 65535, 251].iter().flat_map(|v| v.to_le_bytes()));
+        let record = |i: u32| {
+            let mut r = Vec::new();
+            r.extend([i, 0, 3, 3].iter().flat_map(|v| v.to_le_bytes()));
+            r.extend([1, 2, 3]);
+            r
+        };
+        // The header, then each record split in two reads.
+        let mut chunks = std::vec![header];
+        for i in 0..3 {
+            let r = record(i);
+            chunks.push(r[..5].to_vec());
+            chunks.push(r[5..].to_vec());
+        }
+        let reads = std::rc::Rc::new(core::cell::Cell::new(0));
+        let mut reader = CaptureReader::from_reader(Chunks { chunks, reads: reads.clone() }).unwrap();
+        assert_eq!(reads.get(), 1);
+        for i in 0..3u32 {
+            let frame = reader.next().unwrap().unwrap();
+            assert_eq!(frame.time, Some(f64::from(i)));
+            assert_eq!(reads.get(), 1 + 2 * (i as usize + 1), "record {i}");
+        }
+        assert!(reader.next().is_none());
+    }
 }
