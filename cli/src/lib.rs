@@ -5,6 +5,7 @@ pub mod figures;
 pub mod hex;
 pub mod input;
 pub mod json_input;
+pub mod live;
 pub mod study;
 
 use serde_json::{Value, json};

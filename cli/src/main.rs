@@ -87,6 +87,14 @@ enum Command {
         /// With --aircraft: key file of trusted DRIP keys (lines `DET-hex public-key-hex`).
         #[arg(long, requires = "aircraft")]
         trusted_keys: Option<std::path::PathBuf>,
+        /// With --aircraft: evaluate every pair of aircraft and print an alert when a pair's
+        /// distance falls below its uNMAC radius (and when it clears). Prints events as they happen.
+        #[arg(long, requires = "aircraft")]
+        conflicts: bool,
+        /// With --conflicts: the uNMAC profile of the radius (mac, remote_id, remote_id_accuracy,
+        /// candidate_1, candidate_2, candidate_3).
+        #[arg(long, requires = "conflicts", default_value = "remote_id")]
+        profile: String,
     },
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
@@ -216,11 +224,20 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Capture { file, follow, aircraft, json, policy, trusted_keys } => {
-            let trust = cli::trust::policy_from_name(&policy)
-                .and_then(|p| Ok((p, cli::trust::trust_from_key_file(trusted_keys.as_deref())?)));
+        Command::Capture { file, follow, aircraft, json, policy, trusted_keys, conflicts, profile } => {
+            let trust = cli::trust::policy_from_name(&policy).and_then(|p| {
+                Ok((
+                    p,
+                    cli::trust::trust_from_key_file(trusted_keys.as_deref())?,
+                    cli::live::profile_from_name(&profile)?,
+                ))
+            });
             match trust {
-                Ok((policy, trust)) => capture(&file, follow, aircraft, json, &trust, policy),
+                Ok((policy, trust, profile)) if aircraft && (follow || conflicts) => {
+                    let config = cli::live::live_config(conflicts, profile, policy);
+                    capture_live(&file, follow, json, trust, config)
+                }
+                Ok((policy, trust, _)) => capture(&file, follow, aircraft, json, &trust, policy),
                 Err(e) => {
                     eprintln!("ridx capture: {e}");
                     ExitCode::from(2)
@@ -359,6 +376,63 @@ fn capture(
             s.merges
         );
     }
+    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// `ridx capture --aircraft --follow` / `--conflicts`: the live receiver's
+/// events as each record arrives.
+fn capture_live(
+    path: &std::path::Path,
+    follow: bool,
+    json: bool,
+    trust: ridx::trust::Trust,
+    config: ridx::receiving::LiveConfig,
+) -> ExitCode {
+    use std::io::IsTerminal;
+
+    let mut reader = match cli::input::open_capture(path, follow) {
+        Ok(reader) => reader,
+        Err(e) => {
+            eprintln!("ridx capture: {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+    };
+    let stdout = std::io::stdout();
+    let table = !json && stdout.is_terminal();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut output = cli::live::EventOutput::new(table, !cli::input::stdout_is_regular_file());
+    let mut live = ridx::receiving::Live::new(config, trust);
+    let mut events = Vec::new();
+    let mut last_time = 0.0;
+    let (mut errors, mut failed) = (0u64, false);
+    for packet in &mut reader {
+        let packet = match packet {
+            Ok(packet) => packet,
+            Err(e) => {
+                errors += 1;
+                failed |= e.is_fatal();
+                if errors <= ERRORS_SHOWN || e.is_fatal() {
+                    eprintln!("ridx capture: {}: {e}", path.display());
+                }
+                continue;
+            }
+        };
+        let Some(frame) = packet.remote_id() else { continue };
+        last_time = packet.time.unwrap_or(last_time);
+        events.clear();
+        live.receive(last_time, &frame, &mut events);
+        match output.write(&mut out, &live, &events) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => return ExitCode::SUCCESS,
+            Err(_) => return ExitCode::FAILURE,
+            Ok(()) => {}
+        }
+    }
+    if let Err(e) = output.finish(&mut out, &live)
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        return ExitCode::FAILURE;
+    }
+    eprintln!("ridx capture: {}: {}", path.display(), reader.stats());
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
 
