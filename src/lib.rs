@@ -73,3 +73,25 @@ pub const MESSAGE_SIZE: usize = 25;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The Rust examples of the user guide (`docs/`, an mdBook), compiled and run
+/// as doctests, each page under the features its examples need.
+#[cfg(doctest)]
+mod guide {
+    #[doc = include_str!("../docs/codec.md")]
+    #[cfg(feature = "serde")]
+    struct Codec;
+    #[doc = include_str!("../docs/extension.md")]
+    struct Extension;
+    #[doc = include_str!("../docs/unmac.md")]
+    #[cfg(feature = "unmac")]
+    struct Unmac;
+    #[doc = include_str!("../docs/receiving.md")]
+    #[cfg(feature = "alloc")]
+    struct Receiving;
+    #[doc = include_str!("../docs/trust.md")]
+    #[cfg(feature = "trust")]
+    struct Trust;
+    #[doc = include_str!("../docs/firmware.md")]
+    struct Firmware;
+}
