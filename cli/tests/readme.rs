@@ -1,5 +1,6 @@
-//! Every `ridx …` command of the README runs as written, against the built
-//! binary, from the `## Command line` section on:
+//! Every `ridx …` command of the README (from the `## Command line` section
+//! on) and of the guide's pages (`docs/*.md`, all of each) runs as written,
+//! against the built binary:
 //!
 //! - in a ```` ```sh ```` block, each command line (with its `\` continuations)
 //!   must exit with status 0 and print something;
@@ -18,6 +19,7 @@ use std::process::Command;
 /// status 0).
 #[derive(Debug)]
 struct Example {
+    file: String,
     line: usize,
     command: String,
     output: Option<String>,
@@ -27,8 +29,31 @@ const SHARED_CAPTURE: &str = "odid_wifi_sample.pcap";
 
 fn examples() -> Vec<Example> {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
-    let lines: Vec<&str> = readme.lines().collect();
-    let start = lines.iter().position(|l| *l == "## Command line").expect("a `## Command line` section");
+    let start = readme.lines().position(|l| l == "## Command line").expect("a `## Command line` section");
+    examples_in("README.md", &readme, start)
+}
+
+/// The commands of every page of the guide, from its first line.
+fn guide_examples() -> Vec<Example> {
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs");
+    let mut pages: Vec<PathBuf> = std::fs::read_dir(&docs)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    pages.sort();
+    assert!(pages.len() >= 8, "the guide's pages: {pages:?}");
+    let mut examples = Vec::new();
+    for page in pages {
+        let name = format!("docs/{}", page.file_name().unwrap().to_string_lossy());
+        examples.extend(examples_in(&name, &std::fs::read_to_string(&page).unwrap(), 0));
+    }
+    examples
+}
+
+/// The commands of `text` from its line `start` (0-based) on.
+fn examples_in(file: &str, text: &str, start: usize) -> Vec<Example> {
+    let lines: Vec<&str> = text.lines().collect();
     let mut examples = Vec::new();
     let mut i = start;
     while i < lines.len() {
@@ -74,7 +99,7 @@ fn examples() -> Vec<Example> {
                 }
                 out
             });
-            examples.push(Example { line: number, command, output });
+            examples.push(Example { file: file.to_string(), line: number, command, output });
         }
     }
     examples
@@ -112,7 +137,8 @@ fn run(example: &Example, dir: &Path) {
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     let context = format!(
-        "README.md:{}: `{}`\nstatus {}, stderr: {}",
+        "{}:{}: `{}`\nstatus {}, stderr: {}",
+        example.file,
         example.line,
         example.command,
         out.status,
@@ -145,6 +171,20 @@ fn every_readme_command_runs_as_written() {
 }
 
 #[test]
+fn every_guide_command_runs_as_written() {
+    let examples = guide_examples();
+    let own: Vec<&Example> = examples.iter().filter(|e| !e.command.contains(SHARED_CAPTURE)).collect();
+    assert!(own.len() >= 15, "the guide's commands were found: {examples:#?}");
+    assert!(own.iter().filter(|e| e.output.is_some()).count() >= 6, "with their output: {examples:#?}");
+    let dir = temp_dir("guide");
+    for example in own {
+        assert!(!example.command.contains('…'), "{}:{}: `…` is not a command", example.file, example.line);
+        run(example, &dir);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 #[ignore = "needs ../shared/captures beside the repository (or RIDX_SHARED); run with --ignored"]
 fn readme_commands_on_the_shared_capture() {
     let shared = match std::env::var_os("RIDX_SHARED") {
@@ -153,9 +193,10 @@ fn readme_commands_on_the_shared_capture() {
     };
     let captures = shared.join("captures");
     assert!(captures.join(SHARED_CAPTURE).exists(), "{} is absent (set RIDX_SHARED)", captures.display());
-    let examples = examples();
+    let examples: Vec<Example> = examples().into_iter().chain(guide_examples()).collect();
     let shared: Vec<&Example> = examples.iter().filter(|e| e.command.contains(SHARED_CAPTURE)).collect();
-    assert!(!shared.is_empty());
+    // The README's one and the receiving page's.
+    assert!(shared.iter().any(|e| e.file == "README.md") && shared.iter().any(|e| e.file == "docs/receiving.md"));
     for example in shared {
         run(example, &captures);
     }
