@@ -258,6 +258,33 @@ pub fn open_capture(
     ridx::capture::CaptureReader::from_reader(source)
 }
 
+/// Where `ridx capture` gets its frames: a capture file or stream, or a
+/// live interface (feature `pcap`).
+pub trait FrameSource: Iterator<Item = Result<ridx::capture::CapturedFrame, ridx::capture::CaptureError>> {
+    /// The summary line printed at the end.
+    fn summary(&self) -> String;
+    /// Bytes consumed so far (for a progress bar); 0 when unknown.
+    fn bytes_read(&self) -> u64 {
+        0
+    }
+}
+
+impl<R: io::Read> FrameSource for ridx::capture::CaptureReader<R> {
+    fn summary(&self) -> String {
+        self.stats().to_string()
+    }
+    fn bytes_read(&self) -> u64 {
+        ridx::capture::CaptureReader::bytes_read(self)
+    }
+}
+
+#[cfg(feature = "pcap")]
+impl<T: pcap::Activated + ?Sized> FrameSource for crate::interface::PcapFrames<T> {
+    fn summary(&self) -> String {
+        crate::interface::PcapFrames::summary(self)
+    }
+}
+
 /// How long [`Follow`] sleeps at the end of the file before it looks again.
 pub const FOLLOW_POLL: std::time::Duration = std::time::Duration::from_millis(2);
 

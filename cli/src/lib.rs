@@ -4,6 +4,8 @@
 pub mod figures;
 pub mod hex;
 pub mod input;
+#[cfg(feature = "pcap")]
+pub mod interface;
 pub mod json_input;
 pub mod live;
 pub mod study;

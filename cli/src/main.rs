@@ -71,7 +71,13 @@ enum Command {
     Capture {
         /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
-        file: std::path::PathBuf,
+        #[arg(required_unless_present = "interface")]
+        file: Option<std::path::PathBuf>,
+        /// Capture live from this network interface through libpcap (an 802.11 interface in
+        /// monitor mode: only beacons, probe responses and action frames are kept).
+        #[cfg(feature = "pcap")]
+        #[arg(long, conflicts_with_all = ["file", "follow"])]
+        interface: Option<String>,
         /// Follow a growing file like `tail -f`: at its end, wait for more records instead of stopping.
         #[arg(long)]
         follow: bool,
@@ -224,7 +230,18 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Capture { file, follow, aircraft, json, policy, trusted_keys, conflicts, profile } => {
+        Command::Capture {
+            file,
+            follow,
+            aircraft,
+            json,
+            policy,
+            trusted_keys,
+            conflicts,
+            profile,
+            #[cfg(feature = "pcap")]
+            interface,
+        } => {
             let trust = cli::trust::policy_from_name(&policy).and_then(|p| {
                 Ok((
                     p,
@@ -232,12 +249,36 @@ fn main() -> ExitCode {
                     cli::live::profile_from_name(&profile)?,
                 ))
             });
-            match trust {
-                Ok((policy, trust, profile)) if aircraft && (follow || conflicts) => {
-                    let config = cli::live::live_config(conflicts, profile, policy);
-                    capture_live(&file, follow, json, trust, config)
+            #[cfg(feature = "pcap")]
+            let opened = match &interface {
+                Some(name) => cli::interface::open_interface(name)
+                    .map(|s| (name.clone(), Box::new(s) as Box<dyn cli::input::FrameSource>))
+                    .map_err(|e| format!("--interface {name}: {e}")),
+                None => open_file(file.as_deref(), follow),
+            };
+            #[cfg(not(feature = "pcap"))]
+            let opened = open_file(file.as_deref(), follow);
+            let (name, source) = match opened {
+                Ok(opened) => opened,
+                Err(e) => {
+                    eprintln!("ridx capture: {e}");
+                    return ExitCode::FAILURE;
                 }
-                Ok((policy, trust, _)) => capture(&file, follow, aircraft, json, &trust, policy),
+            };
+            let live_mode = aircraft && (follow || conflicts || file.is_none());
+            match trust {
+                Ok((policy, trust, profile)) if live_mode => {
+                    let config = cli::live::live_config(conflicts, profile, policy);
+                    capture_live(&name, source, json, trust, config)
+                }
+                Ok((policy, trust, _)) => {
+                    let size = if follow {
+                        0
+                    } else {
+                        file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
+                    };
+                    capture(&name, source, size, aircraft, json, &trust, policy)
+                }
                 Err(e) => {
                     eprintln!("ridx capture: {e}");
                     ExitCode::from(2)
@@ -281,9 +322,23 @@ const PROGRESS_BAR_BYTES: u64 = 4 << 20;
 /// Record errors printed one by one before only the summary counts them.
 const ERRORS_SHOWN: u64 = 10;
 
-fn capture(
-    path: &std::path::Path,
+/// The capture file (or standard input) as a frame source, with its name for messages.
+fn open_file(
+    file: Option<&std::path::Path>,
     follow: bool,
+) -> Result<(String, Box<dyn cli::input::FrameSource>), String> {
+    let path = file.unwrap_or(std::path::Path::new("-"));
+    let name = path.display().to_string();
+    match cli::input::open_capture(path, follow) {
+        Ok(reader) => Ok((name, Box::new(reader))),
+        Err(e) => Err(format!("{name}: {e}")),
+    }
+}
+
+fn capture(
+    path: &str,
+    mut reader: Box<dyn cli::input::FrameSource>,
+    size: u64,
     by_aircraft: bool,
     json: bool,
     trust: &ridx::trust::Trust,
@@ -291,15 +346,7 @@ fn capture(
 ) -> ExitCode {
     use std::io::IsTerminal;
 
-    let mut reader = match cli::input::open_capture(path, follow) {
-        Ok(reader) => reader,
-        Err(e) => {
-            eprintln!("ridx capture: {}: {e}", path.display());
-            return ExitCode::FAILURE;
-        }
-    };
-    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
-    let progress = (!follow && size > PROGRESS_BAR_BYTES && std::io::stderr().is_terminal()).then(|| {
+    let progress = (size > PROGRESS_BAR_BYTES && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(size);
         if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {bytes}/{total_bytes} {eta}") {
             bar.set_style(style);
@@ -329,7 +376,7 @@ fn capture(
                 errors += 1;
                 failed |= e.is_fatal();
                 if errors <= ERRORS_SHOWN || e.is_fatal() {
-                    eprintln!("ridx capture: {}: {e}", path.display());
+                    eprintln!("ridx capture: {path}: {e}");
                 }
                 continue;
             }
@@ -363,7 +410,7 @@ fn capture(
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return ExitCode::FAILURE,
         _ => {}
     }
-    eprintln!("ridx capture: {}: {}", path.display(), reader.stats());
+    eprintln!("ridx capture: {path}: {}", reader.summary());
     if by_aircraft {
         let s = tracker.stats();
         eprintln!(
@@ -382,21 +429,14 @@ fn capture(
 /// `ridx capture --aircraft --follow` / `--conflicts`: the live receiver's
 /// events as each record arrives.
 fn capture_live(
-    path: &std::path::Path,
-    follow: bool,
+    path: &str,
+    mut reader: Box<dyn cli::input::FrameSource>,
     json: bool,
     trust: ridx::trust::Trust,
     config: ridx::receiving::LiveConfig,
 ) -> ExitCode {
     use std::io::IsTerminal;
 
-    let mut reader = match cli::input::open_capture(path, follow) {
-        Ok(reader) => reader,
-        Err(e) => {
-            eprintln!("ridx capture: {}: {e}", path.display());
-            return ExitCode::FAILURE;
-        }
-    };
     let stdout = std::io::stdout();
     let table = !json && stdout.is_terminal();
     let mut out = std::io::BufWriter::new(stdout.lock());
@@ -405,14 +445,14 @@ fn capture_live(
     let mut events = Vec::new();
     let mut last_time = 0.0;
     let (mut errors, mut failed) = (0u64, false);
-    for packet in &mut reader {
+    for packet in reader.by_ref() {
         let packet = match packet {
             Ok(packet) => packet,
             Err(e) => {
                 errors += 1;
                 failed |= e.is_fatal();
                 if errors <= ERRORS_SHOWN || e.is_fatal() {
-                    eprintln!("ridx capture: {}: {e}", path.display());
+                    eprintln!("ridx capture: {path}: {e}");
                 }
                 continue;
             }
@@ -432,7 +472,7 @@ fn capture_live(
     {
         return ExitCode::FAILURE;
     }
-    eprintln!("ridx capture: {}: {}", path.display(), reader.stats());
+    eprintln!("ridx capture: {path}: {}", reader.summary());
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
 
