@@ -8,6 +8,8 @@ pub mod input;
 pub mod interface;
 pub mod json_input;
 pub mod live;
+#[cfg(feature = "mqtt")]
+pub mod mqtt;
 pub mod study;
 
 use serde_json::{Value, json};

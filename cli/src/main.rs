@@ -71,7 +71,8 @@ enum Command {
     Capture {
         /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
-        #[arg(required_unless_present = "interface")]
+        #[cfg_attr(feature = "pcap", arg(required_unless_present = "interface"))]
+        #[cfg_attr(not(feature = "pcap"), arg(required = true))]
         file: Option<std::path::PathBuf>,
         /// Capture live from this network interface through libpcap (an 802.11 interface in
         /// monitor mode: only beacons, probe responses and action frames are kept).
@@ -101,7 +102,27 @@ enum Command {
         /// candidate_1, candidate_2, candidate_3).
         #[arg(long, requires = "conflicts", default_value = "remote_id")]
         profile: String,
+        /// Publish every Remote ID frame to an MQTT broker, on TOPIC/SENSOR (QoS 1).
+        #[cfg(feature = "mqtt")]
+        #[arg(long, value_name = "mqtt://HOST:PORT/TOPIC")]
+        publish: Option<String>,
+        /// With --publish: this sensor's ID.
+        #[cfg(feature = "mqtt")]
+        #[arg(long, requires = "publish", default_value = "sensor")]
+        sensor: String,
+        /// With --publish: this sensor's position, LAT,LON in degrees.
+        #[cfg(feature = "mqtt")]
+        #[arg(long, requires = "publish", value_delimiter = ',', num_args = 2)]
+        sensor_position: Option<Vec<f64>>,
+        /// With --publish: most frames waiting for the broker's acknowledgement (more are dropped and counted).
+        #[cfg(feature = "mqtt")]
+        #[arg(long, requires = "publish", default_value_t = 100_000)]
+        queue: usize,
     },
+    /// Subscribe to every sensor under an MQTT topic filter, merge the frames several
+    /// sensors heard, and print the observations (or, with --aircraft, the live events).
+    #[cfg(feature = "mqtt")]
+    Fuse(Box<FuseArgs>),
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
     Simulate(Box<SimulateArgs>),
@@ -127,6 +148,41 @@ enum Command {
     },
     /// Print the man page (roff): `ridx man > ~/.local/share/man/man1/ridx.1`.
     Man,
+}
+
+#[cfg(feature = "mqtt")]
+#[derive(clap::Args)]
+struct FuseArgs {
+    /// The broker and topic filter, e.g. mqtt://127.0.0.1:1883/ridx/#.
+    url: String,
+    /// Print the live receiver's events (aircraft, verdicts, expiry) instead of the observations.
+    #[arg(long)]
+    aircraft: bool,
+    /// With --aircraft: alert when a pair's distance falls below its uNMAC radius.
+    #[arg(long, requires = "aircraft")]
+    conflicts: bool,
+    /// With --conflicts: the uNMAC profile.
+    #[arg(long, default_value = "remote_id")]
+    profile: String,
+    /// The receiver policy.
+    #[arg(long, default_value = "conservative")]
+    policy: String,
+    /// Key file of trusted DRIP keys.
+    #[arg(long)]
+    trusted_keys: Option<std::path::PathBuf>,
+    /// JSON lines even on a terminal.
+    #[arg(long)]
+    json: bool,
+    /// The MQTT client ID (the broker keeps its session across reconnects).
+    #[arg(long, default_value = "ridx-fuse")]
+    client_id: String,
+    /// Exit after this many seconds (wall time) without a message, once one has arrived.
+    #[arg(long)]
+    idle_exit: Option<f64>,
+    /// Receptions of one frame reaching the fusion within this many seconds (wall time) of the
+    /// first are one observation.
+    #[arg(long, default_value_t = 1.0)]
+    window: f64,
 }
 
 #[derive(clap::Args)]
@@ -241,7 +297,39 @@ fn main() -> ExitCode {
             profile,
             #[cfg(feature = "pcap")]
             interface,
+            #[cfg(feature = "mqtt")]
+            publish,
+            #[cfg(feature = "mqtt")]
+            sensor,
+            #[cfg(feature = "mqtt")]
+            sensor_position,
+            #[cfg(feature = "mqtt")]
+            queue,
         } => {
+            #[cfg(feature = "mqtt")]
+            let publisher = match publish.as_deref().map(cli::mqtt::BrokerUrl::parse).transpose() {
+                Ok(url) => url.map(|url| {
+                    let position = sensor_position.as_deref().map(|p| [p[0], p[1]]);
+                    (cli::mqtt::Publisher::new(&url, &format!("ridx-sensor-{sensor}"), queue), sensor, position)
+                }),
+                Err(e) => {
+                    eprintln!("ridx capture: --publish {e}");
+                    return ExitCode::from(2);
+                }
+            };
+            #[cfg(feature = "mqtt")]
+            let mut seq = 0u64;
+            #[cfg(feature = "mqtt")]
+            let mut tap = |packet: &ridx::capture::CapturedFrame| {
+                if let (Some((publisher, sensor, position)), Some(frame)) = (&publisher, packet.remote_id()) {
+                    let mut message = cli::mqtt::FrameMessage::of(sensor, seq, packet.time.unwrap_or(0.0), &frame);
+                    message.sensor_position = *position;
+                    publisher.publish(&message);
+                    seq += 1;
+                }
+            };
+            #[cfg(not(feature = "mqtt"))]
+            let mut tap = |_: &ridx::capture::CapturedFrame| {};
             let trust = cli::trust::policy_from_name(&policy).and_then(|p| {
                 Ok((
                     p,
@@ -266,10 +354,10 @@ fn main() -> ExitCode {
                 }
             };
             let live_mode = aircraft && (follow || conflicts || file.is_none());
-            match trust {
+            let status = match trust {
                 Ok((policy, trust, profile)) if live_mode => {
                     let config = cli::live::live_config(conflicts, profile, policy);
-                    capture_live(&name, source, json, trust, config)
+                    capture_live(&name, source, json, trust, config, &mut tap)
                 }
                 Ok((policy, trust, _)) => {
                     let size = if follow {
@@ -277,14 +365,29 @@ fn main() -> ExitCode {
                     } else {
                         file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
                     };
-                    capture(&name, source, size, aircraft, json, &trust, policy)
+                    capture(&name, source, size, aircraft, json, (&trust, policy), &mut tap)
                 }
                 Err(e) => {
                     eprintln!("ridx capture: {e}");
                     ExitCode::from(2)
                 }
+            };
+            #[cfg(feature = "mqtt")]
+            if let Some((publisher, _, _)) = publisher {
+                let stats = publisher.finish(std::time::Duration::from_secs(30));
+                let n = |a: &std::sync::atomic::AtomicU64| a.load(std::sync::atomic::Ordering::Relaxed);
+                eprintln!(
+                    "ridx capture: published {} frames, {} acknowledged, {} lost (queue full), {} reconnects",
+                    n(&stats.published),
+                    n(&stats.acked),
+                    n(&stats.lost),
+                    n(&stats.reconnects)
+                );
             }
+            status
         }
+        #[cfg(feature = "mqtt")]
+        Command::Fuse(args) => fuse(&args),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut <Args as clap::CommandFactory>::command(), "ridx", &mut script);
@@ -341,8 +444,8 @@ fn capture(
     size: u64,
     by_aircraft: bool,
     json: bool,
-    trust: &ridx::trust::Trust,
-    policy: ridx::evaluation::Policy,
+    (trust, policy): (&ridx::trust::Trust, ridx::evaluation::Policy),
+    tap: &mut dyn FnMut(&ridx::capture::CapturedFrame),
 ) -> ExitCode {
     use std::io::IsTerminal;
 
@@ -381,6 +484,7 @@ fn capture(
                 continue;
             }
         };
+        tap(&packet);
         if by_aircraft {
             if let Some(frame) = packet.remote_id() {
                 last_time = packet.time.unwrap_or(last_time);
@@ -434,6 +538,7 @@ fn capture_live(
     json: bool,
     trust: ridx::trust::Trust,
     config: ridx::receiving::LiveConfig,
+    tap: &mut dyn FnMut(&ridx::capture::CapturedFrame),
 ) -> ExitCode {
     use std::io::IsTerminal;
 
@@ -457,6 +562,7 @@ fn capture_live(
                 continue;
             }
         };
+        tap(&packet);
         let Some(frame) = packet.remote_id() else { continue };
         last_time = packet.time.unwrap_or(last_time);
         events.clear();
@@ -474,6 +580,143 @@ fn capture_live(
     }
     eprintln!("ridx capture: {path}: {}", reader.summary());
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// `ridx fuse`: every sensor's frames from the broker, merged, through the live receiver.
+#[cfg(feature = "mqtt")]
+fn fuse(args: &FuseArgs) -> ExitCode {
+    use std::io::{IsTerminal, Write};
+    use std::time::{Duration, Instant};
+
+    let setup = cli::mqtt::BrokerUrl::parse(&args.url).and_then(|url| {
+        let policy = cli::trust::policy_from_name(&args.policy)?;
+        let profile = cli::live::profile_from_name(&args.profile)?;
+        let trust = cli::trust::trust_from_key_file(args.trusted_keys.as_deref())?;
+        Ok((url, policy, profile, trust))
+    });
+    let (url, policy, profile, trust) = match setup {
+        Ok(setup) => setup,
+        Err(e) => {
+            eprintln!("ridx fuse: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let (_client, mut connection) = match cli::mqtt::subscribe(&url, &args.client_id) {
+        Ok(subscription) => subscription,
+        Err(e) => {
+            eprintln!("ridx fuse: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let stdout = std::io::stdout();
+    let table = args.aircraft && !args.json && stdout.is_terminal();
+    let flush = !cli::input::stdout_is_regular_file();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut output = cli::live::EventOutput::new(table, flush);
+    let mut live = ridx::receiving::Live::new(cli::live::live_config(args.conflicts, profile, policy), trust);
+    let mut fusion = cli::mqtt::Fusion::new(Duration::from_secs_f64(args.window.max(0.0)));
+    let (mut events, mut closed) = (Vec::new(), Vec::new());
+    let started = Instant::now();
+    let mut last_message: Option<Instant> = None;
+    let mut backoff = Duration::from_millis(100);
+    let (mut reconnects, mut errors_shown) = (0u64, 0u64);
+    let idle = args.idle_exit.map(Duration::from_secs_f64);
+    let written = |r: std::io::Result<()>| match r {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Some(ExitCode::SUCCESS),
+        Err(_) => Some(ExitCode::FAILURE),
+        Ok(()) => None,
+    };
+    loop {
+        if let (Some(idle), Some(last)) = (idle, last_message)
+            && last.elapsed() >= idle
+        {
+            break;
+        }
+        let event = match connection.recv_timeout(Duration::from_millis(100)) {
+            Ok(event) => event,
+            Err(_) => continue,
+        };
+        match event {
+            Ok(rumqttc::Event::Incoming(rumqttc::Packet::Publish(publish))) => {
+                last_message = Some(Instant::now());
+                closed.clear();
+                let (fused, counter, crc_ok) = fusion.add(&publish.payload, &mut closed);
+                match fused {
+                    cli::mqtt::Fused::New { time, transport, address, payload } => {
+                        if args.aircraft {
+                            let frame = ridx::transport::RemoteIdFrame {
+                                transport,
+                                address,
+                                counter,
+                                payload: &payload,
+                                phy: None,
+                                crc_ok,
+                            };
+                            events.clear();
+                            live.receive(time, &frame, &mut events);
+                            if let Some(code) = written(output.write(&mut out, &live, &events)) {
+                                return code;
+                            }
+                        }
+                    }
+                    cli::mqtt::Fused::Duplicate => {}
+                    cli::mqtt::Fused::Refused(why) => {
+                        errors_shown += 1;
+                        if errors_shown <= ERRORS_SHOWN {
+                            eprintln!("ridx fuse: {}: refused: {why}", publish.topic);
+                        }
+                    }
+                }
+                if !args.aircraft && !closed.is_empty() {
+                    let r = closed.iter().try_for_each(|o| {
+                        serde_json::to_writer(&mut out, o).map_err(std::io::Error::other)?;
+                        out.write_all(b"\n")
+                    });
+                    let r = r.and_then(|()| if flush { out.flush() } else { Ok(()) });
+                    if let Some(code) = written(r) {
+                        return code;
+                    }
+                }
+            }
+            Ok(rumqttc::Event::Incoming(rumqttc::Packet::ConnAck(_))) => backoff = Duration::from_millis(100),
+            Ok(_) => {}
+            Err(e) => {
+                reconnects += 1;
+                if reconnects <= ERRORS_SHOWN {
+                    eprintln!("ridx fuse: {e}; reconnecting in {} ms", backoff.as_millis());
+                }
+                std::thread::sleep(backoff);
+                backoff = (backoff * 2).min(Duration::from_secs(5));
+            }
+        }
+    }
+    closed.clear();
+    fusion.close(None, &mut closed);
+    let r = if args.aircraft {
+        output.finish(&mut out, &live)
+    } else {
+        closed
+            .iter()
+            .try_for_each(|o| {
+                serde_json::to_writer(&mut out, o).map_err(std::io::Error::other)?;
+                out.write_all(b"\n")
+            })
+            .and_then(|()| out.flush())
+    };
+    if let Some(code) = written(r) {
+        return code;
+    }
+    let seconds = last_message.map_or(0.0, |l| (l - started).as_secs_f64());
+    eprintln!(
+        "ridx fuse: {} receptions, {} observations, {} refused, {} reconnects; {:.0} receptions/s; peak RSS {} kB",
+        fusion.receptions,
+        fusion.observations,
+        fusion.refused,
+        reconnects,
+        fusion.receptions as f64 / seconds.max(1e-9),
+        cli::mqtt::peak_rss_kb().map_or("?".into(), |k| k.to_string())
+    );
+    ExitCode::SUCCESS
 }
 
 fn simulate(args: &SimulateArgs) -> ExitCode {
