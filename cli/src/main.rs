@@ -601,7 +601,7 @@ fn fuse(args: &FuseArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let (_client, mut connection) = match cli::mqtt::subscribe(&url, &args.client_id) {
+    let (client, mut connection) = match cli::mqtt::subscribe(&url, &args.client_id) {
         Ok(subscription) => subscription,
         Err(e) => {
             eprintln!("ridx fuse: {e}");
@@ -678,7 +678,15 @@ fn fuse(args: &FuseArgs) -> ExitCode {
                     }
                 }
             }
-            Ok(rumqttc::Event::Incoming(rumqttc::Packet::ConnAck(_))) => backoff = Duration::from_millis(100),
+            Ok(rumqttc::Event::Incoming(rumqttc::Packet::ConnAck(ack))) => {
+                backoff = Duration::from_millis(100);
+                // A broker that lost the session (no persistence) forgot the subscription.
+                if !ack.session_present
+                    && let Err(e) = client.try_subscribe(url.topic.clone(), rumqttc::QoS::AtLeastOnce)
+                {
+                    eprintln!("ridx fuse: subscribe again: {e}");
+                }
+            }
             Ok(_) => {}
             Err(e) => {
                 reconnects += 1;

@@ -135,3 +135,50 @@ fn load_hundred_sensors_fifty_aircraft() {
     assert_eq!(receptions.get(&SENSORS), Some(&1000), "receptions per observation: {receptions:?}");
     let _ = std::fs::remove_file(&file);
 }
+
+/// The broker restarts in the middle of a stream: the publisher's frames
+/// wait in its queue while the broker is away and are resent, the fuse's
+/// persistent session keeps its subscription: every frame arrives.
+/// `RIDX_MQTT_RESTART` is a command that stops the broker, waits, and starts
+/// it again on the same port with its persistence (`.ci/live` writes one).
+#[test]
+#[ignore = "needs RIDX_MQTT_BROKER and RIDX_MQTT_RESTART (a broker restart command; .ci/live sets both)"]
+fn broker_restart_loses_nothing_the_queue_holds() {
+    use std::io::Write;
+    let restart = std::env::var("RIDX_MQTT_RESTART").unwrap_or_else(|_| panic!("{NEEDS_BROKER}"));
+    let topic = format!("ridx-restart-{}", std::process::id());
+    let capture = flights_capture(&fleet(2), 1_700_000_000.0, 50); // 200 frames
+    let (header, records) = capture.split_at(24);
+    let fuse = start_fuse(&topic, &format!("{topic}-fuse"), 8.0, 1.0);
+    std::thread::sleep(Duration::from_millis(1500));
+    let mut publisher = Command::new(env!("CARGO_BIN_EXE_ridx"))
+        .args(["capture", "-", "--publish", &format!("mqtt://{}/{topic}", broker()), "--sensor", "r1"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = publisher.stdin.take().unwrap();
+    stdin.write_all(header).unwrap();
+    // Each record of the BLE legacy capture is 16 + 39 bytes (header + advertisement).
+    let record_len = records.len() / 200;
+    for (i, record) in records.chunks(record_len).enumerate() {
+        stdin.write_all(record).unwrap();
+        stdin.flush().unwrap();
+        std::thread::sleep(Duration::from_millis(5));
+        if i == 100 {
+            let status = Command::new("sh").args(["-c", &restart]).status().unwrap();
+            assert!(status.success(), "the restart command failed");
+        }
+    }
+    drop(stdin);
+    let out = publisher.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("published 200 frames, 200 acknowledged, 0 lost"), "{stderr}");
+    let (observations, fuse_stderr) = observations(fuse);
+    let mut counters: Vec<(String, u64)> =
+        observations.iter().map(|o| (o["hex"].as_str().unwrap().to_string(), o["counter"].as_u64().unwrap())).collect();
+    counters.sort();
+    counters.dedup();
+    assert_eq!(counters.len(), 200, "{stderr}\n{fuse_stderr}");
+}
