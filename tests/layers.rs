@@ -15,7 +15,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("transport", &[]),
     ("receiving", &["codec", "transport"]),
     ("evaluation", &["codec"]),
-    ("trust", &["codec", "receiving", "evaluation"]),
+    ("trust", &["codec", "transport", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
 ];
 

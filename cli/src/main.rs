@@ -537,7 +537,7 @@ fn capture_live(
     mut reader: Box<dyn cli::input::FrameSource>,
     json: bool,
     trust: ridx::trust::Trust,
-    config: ridx::receiving::LiveConfig,
+    config: ridx::trust::LiveConfig,
     tap: &mut dyn FnMut(&ridx::capture::CapturedFrame),
 ) -> ExitCode {
     use std::io::IsTerminal;
@@ -546,7 +546,7 @@ fn capture_live(
     let table = !json && stdout.is_terminal();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut output = cli::live::EventOutput::new(table, !cli::input::stdout_is_regular_file());
-    let mut live = ridx::receiving::Live::new(config, trust);
+    let mut live = ridx::trust::Live::new(config, trust);
     let mut events = Vec::new();
     let mut last_time = 0.0;
     let (mut errors, mut failed) = (0u64, false);
@@ -613,7 +613,7 @@ fn fuse(args: &FuseArgs) -> ExitCode {
     let flush = !cli::input::stdout_is_regular_file();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut output = cli::live::EventOutput::new(table, flush);
-    let mut live = ridx::receiving::Live::new(cli::live::live_config(args.conflicts, profile, policy), trust);
+    let mut live = ridx::trust::Live::new(cli::live::live_config(args.conflicts, profile, policy), trust);
     let mut fusion = cli::mqtt::Fusion::new(Duration::from_secs_f64(args.window.max(0.0)));
     let (mut events, mut closed) = (Vec::new(), Vec::new());
     let started = Instant::now();

@@ -40,8 +40,10 @@ use crate::{HorizontalAccuracy, IdType, VerticalAccuracy};
 #[cfg(feature = "drip")]
 pub mod drip;
 pub mod identity;
+pub mod live;
 mod physics;
 
+pub use live::{Live, LiveConfig, LiveEvent};
 pub use physics::{INNOVATION_THRESHOLD, TELEPORT_SPEED_MPS};
 
 /// The verdict on an aircraft or a transmitter: the evaluator's trust level.

@@ -1,5 +1,8 @@
 //! A live receiver: frames in, events out (feature `trust`).
 //!
+//! It composes the receiving layer (the tracker), the trust checks and the
+//! evaluator, so it lives here, on top of all three.
+//!
 //! [`Live`] keeps a [`Tracker`], judges every aircraft with [`Trust`] and,
 //! with [`ConflictConfig`], evaluates every pair of aircraft it holds under
 //! a uNMAC [`Profile`] and a receiver [`Policy`]. Each frame given to
@@ -280,7 +283,7 @@ struct PairState {
 /// A live receiver (module docs).
 ///
 /// ```
-/// use ridx::receiving::live::{Live, LiveConfig, LiveEvent};
+/// use ridx::trust::live::{Live, LiveConfig, LiveEvent};
 /// use ridx::transport::{BlePhy, ble};
 /// use ridx::{Location, Message};
 ///
