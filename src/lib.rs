@@ -94,4 +94,7 @@ mod guide {
     struct Trust;
     #[doc = include_str!("../docs/firmware.md")]
     struct Firmware;
+    #[doc = include_str!("../docs/live.md")]
+    #[cfg(feature = "trust")]
+    struct Live;
 }

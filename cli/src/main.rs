@@ -601,13 +601,17 @@ fn fuse(args: &FuseArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let (client, mut connection) = match cli::mqtt::subscribe(&url, &args.client_id) {
+    let (client, connection) = match cli::mqtt::subscribe(&url, &args.client_id) {
         Ok(subscription) => subscription,
         Err(e) => {
             eprintln!("ridx fuse: {e}");
             return ExitCode::FAILURE;
         }
     };
+    // The connection runs on its own thread, its events through a bounded
+    // channel (a full channel holds the socket back: TCP flow control). A
+    // timed wait on the connection itself would cancel a read half done.
+    let events_in = cli::mqtt::connection_thread(connection);
     let stdout = std::io::stdout();
     let table = args.aircraft && !args.json && stdout.is_terminal();
     let flush = !cli::input::stdout_is_regular_file();
@@ -618,7 +622,6 @@ fn fuse(args: &FuseArgs) -> ExitCode {
     let (mut events, mut closed) = (Vec::new(), Vec::new());
     let started = Instant::now();
     let mut last_message: Option<Instant> = None;
-    let mut backoff = Duration::from_millis(100);
     let (mut reconnects, mut errors_shown) = (0u64, 0u64);
     let idle = args.idle_exit.map(Duration::from_secs_f64);
     let written = |r: std::io::Result<()>| match r {
@@ -632,9 +635,10 @@ fn fuse(args: &FuseArgs) -> ExitCode {
         {
             break;
         }
-        let event = match connection.recv_timeout(Duration::from_millis(100)) {
+        let event = match events_in.recv_timeout(Duration::from_millis(100)) {
             Ok(event) => event,
-            Err(_) => continue,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => continue,
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => break,
         };
         match event {
             Ok(rumqttc::Event::Incoming(rumqttc::Packet::Publish(publish))) => {
@@ -679,7 +683,6 @@ fn fuse(args: &FuseArgs) -> ExitCode {
                 }
             }
             Ok(rumqttc::Event::Incoming(rumqttc::Packet::ConnAck(ack))) => {
-                backoff = Duration::from_millis(100);
                 // A broker that lost the session (no persistence) forgot the subscription.
                 if !ack.session_present
                     && let Err(e) = client.try_subscribe(url.topic.clone(), rumqttc::QoS::AtLeastOnce)
@@ -691,10 +694,8 @@ fn fuse(args: &FuseArgs) -> ExitCode {
             Err(e) => {
                 reconnects += 1;
                 if reconnects <= ERRORS_SHOWN {
-                    eprintln!("ridx fuse: {e}; reconnecting in {} ms", backoff.as_millis());
+                    eprintln!("ridx fuse: {e}; reconnecting");
                 }
-                std::thread::sleep(backoff);
-                backoff = (backoff * 2).min(Duration::from_secs(5));
             }
         }
     }
@@ -716,10 +717,11 @@ fn fuse(args: &FuseArgs) -> ExitCode {
     }
     let seconds = last_message.map_or(0.0, |l| (l - started).as_secs_f64());
     eprintln!(
-        "ridx fuse: {} receptions, {} observations, {} refused, {} reconnects; {:.0} receptions/s; peak RSS {} kB",
+        "ridx fuse: {} receptions, {} observations, {} refused, {} redelivered, {} reconnects; {:.0} receptions/s; peak RSS {} kB",
         fusion.receptions,
         fusion.observations,
         fusion.refused,
+        fusion.redelivered,
         reconnects,
         fusion.receptions as f64 / seconds.max(1e-9),
         cli::mqtt::peak_rss_kb().map_or("?".into(), |k| k.to_string())

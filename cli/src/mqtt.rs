@@ -180,7 +180,7 @@ impl Publisher {
     /// `topic`; at most `queue` frames wait for their acknowledgement.
     pub fn new(url: &BrokerUrl, client_id: &str, queue: usize) -> Self {
         let mut options = MqttOptions::new(client_id, &url.host, url.port);
-        options.set_keep_alive(Duration::from_secs(10));
+        options.set_keep_alive(Duration::from_secs(60));
         // The session survives a reconnect: unacknowledged frames are resent.
         options.set_clean_session(false);
         options.set_inflight(1000);
@@ -278,6 +278,8 @@ pub struct Fusion {
     pub observations: u64,
     /// Messages refused (not JSON of a frame).
     pub refused: u64,
+    /// A sensor's frame delivered again (QoS 1 after a reconnect), not counted twice.
+    pub redelivered: u64,
 }
 
 /// What [`Fusion::add`] made of a message.
@@ -294,7 +296,15 @@ pub enum Fused {
 impl Fusion {
     /// A fusion whose observations stay open for `window` after their first reception.
     pub fn new(window: Duration) -> Self {
-        Fusion { window, open: BTreeMap::new(), order: VecDeque::new(), receptions: 0, observations: 0, refused: 0 }
+        Fusion {
+            window,
+            open: BTreeMap::new(),
+            order: VecDeque::new(),
+            receptions: 0,
+            observations: 0,
+            refused: 0,
+            redelivered: 0,
+        }
     }
 
     /// Files one MQTT payload; observations whose window closed go to `closed`.
@@ -313,17 +323,24 @@ impl Fusion {
                 return (Fused::Refused(e), 0, None);
             }
         };
-        self.receptions += 1;
         let now = Instant::now();
         self.close(now.checked_sub(self.window), closed);
         let key = (message.transport.clone(), message.address.clone(), message.counter, message.hex.clone());
         let reception =
             Reception { sensor: message.sensor.clone(), time: message.time, sensor_position: message.sensor_position };
         if let Some(observation) = self.open.get_mut(&key) {
-            observation.receptions.push(reception);
+            // QoS 1 is at least once: the broker sends a frame again after a
+            // reconnect. One sensor hears a frame once.
+            if observation.receptions.iter().any(|r| r.sensor == reception.sensor) {
+                self.redelivered += 1;
+            } else {
+                self.receptions += 1;
+                observation.receptions.push(reception);
+            }
             return (Fused::Duplicate, message.counter, message.crc_ok);
         }
         self.observations += 1;
+        self.receptions += 1;
         self.order.push_back((now, key.clone()));
         self.open.insert(
             key,
@@ -357,7 +374,7 @@ impl Fusion {
 /// A subscription to every sensor under a topic filter.
 pub fn subscribe(url: &BrokerUrl, client_id: &str) -> Result<(Client, rumqttc::Connection), String> {
     let mut options = MqttOptions::new(client_id, &url.host, url.port);
-    options.set_keep_alive(Duration::from_secs(10));
+    options.set_keep_alive(Duration::from_secs(60));
     // A persistent session: across a broker restart (with persistence) the
     // broker keeps the frames published while this client was away.
     options.set_clean_session(false);
@@ -366,6 +383,30 @@ pub fn subscribe(url: &BrokerUrl, client_id: &str) -> Result<(Client, rumqttc::C
     let (client, connection) = Client::new(options, 1024);
     client.subscribe(url.topic.clone(), QoS::AtLeastOnce).map_err(|e| e.to_string())?;
     Ok((client, connection))
+}
+
+/// Runs `connection` on its own thread; its events (a connection error as
+/// its text, after which the thread waits, 100 ms doubling to 5 s, and
+/// reconnects) come through the returned bounded channel.
+pub fn connection_thread(mut connection: rumqttc::Connection) -> std::sync::mpsc::Receiver<Result<Event, String>> {
+    let (send, receive) = std::sync::mpsc::sync_channel(4096);
+    std::thread::spawn(move || {
+        let mut backoff = BACKOFF.0;
+        for event in connection.iter() {
+            let failed = event.is_err();
+            if matches!(event, Ok(Event::Incoming(Packet::ConnAck(_)))) {
+                backoff = BACKOFF.0;
+            }
+            if send.send(event.map_err(|e| e.to_string())).is_err() {
+                break;
+            }
+            if failed {
+                std::thread::sleep(backoff);
+                backoff = (backoff * 2).min(BACKOFF.1);
+            }
+        }
+    });
+    receive
 }
 
 /// Peak resident memory of this process (kB, Linux `VmHWM`), when known.

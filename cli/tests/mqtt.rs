@@ -97,8 +97,7 @@ fn two_sensors_one_observation_with_two_receptions() {
 /// fast as the publishers go: every reception arrives, the fusion keeps
 /// one observation per frame. Prints the fuse's throughput and peak RSS.
 #[test]
-#[ignore = "known failure, not run by .ci/live: every publisher's 1000 frames are acknowledged, but ridx fuse \
-            receives about 40 % of the 100 000 receptions (and some twice); run with RIDX_MQTT_BROKER and --ignored"]
+#[ignore = "needs RIDX_MQTT_BROKER=HOST:PORT of a running broker (.ci/live starts one)"]
 fn load_hundred_sensors_fifty_aircraft() {
     const SENSORS: usize = 100;
     let topic = format!("ridx-load-{}", std::process::id());
