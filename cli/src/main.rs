@@ -456,6 +456,12 @@ fn finish_study(
         }
     }
     let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
-    eprintln!("ridx: wrote {}", names.join(", "));
-    print_text(&text)
+    if json {
+        // Standard output holds the JSON document alone.
+        eprintln!("ridx: wrote {}", names.join(", "));
+        print_text(&text)
+    } else {
+        // The table, then where the files went (the numbers at full precision, and the figures).
+        print_text(&format!("{text}\nwritten: {}\n", names.join(", ")))
+    }
 }

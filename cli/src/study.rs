@@ -5,7 +5,8 @@ use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use ridx::study::{Counts, DensityCounts, ErrorModel, RateResult, Shard, StudyConfig, Takeoff, results};
+use ridx::evaluation::Profile;
+use ridx::study::{Counts, DensityCounts, ErrorModel, PROFILES, RateResult, Shard, StudyConfig, Takeoff, results};
 
 /// Format tag of a shard file.
 pub const SHARD_FORMAT: &str = "ridx-study-shard/1";
@@ -131,52 +132,138 @@ pub fn results_csv(rows: &[RateResult]) -> String {
     s
 }
 
-/// What the paper says about a row, where it says anything (its claims are
-/// qualitative; `spec/study.md` §6 lists which the model cannot produce).
-fn paper_claim(r: &RateResult) -> &'static str {
-    use ridx::evaluation::Profile::*;
-    match (r.profile, r.interval_s) {
-        (RemoteId, _) => "~2.5x MAC",
-        (Candidate3, dt) if dt >= 1.0 => "best candidate at 1 s",
-        (Candidate2, dt) if dt <= 0.02 => "minimal increase over MAC",
-        (Candidate2 | Candidate3, dt) if (dt - 0.1).abs() < 1e-12 => "C2 = C3 at 100 ms",
-        _ => "",
+/// `v` to `digits` significant digits in plain notation (808.4, 0.2077,
+/// 12345), trailing zeros kept so that a column reads evenly; "-" when not
+/// finite. (The figures' labels trim trailing zeros; a table does not.)
+fn plain(v: f64, digits: i32) -> String {
+    if !v.is_finite() {
+        return "-".to_string();
     }
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.decimals$}")
 }
 
-/// The terminal table.
+/// A rate and its 95 % interval as the table shows it: `808.4 ±0.7%` (the
+/// larger side of the interval, relative to the rate, two significant
+/// digits), or `0 (<3.3)` when no event was counted.
+fn rate_cell(r: &RateResult) -> String {
+    let v = r.per_flight_hour;
+    if !v.is_finite() {
+        return "-".to_string();
+    }
+    if v == 0.0 {
+        return format!("0 (<{})", plain(r.ci95[1], 2));
+    }
+    let half_width = (r.ci95[1] - v).max(v - r.ci95[0]) / v * 100.0;
+    format!("{} ±{}%", plain(v, 4), plain(half_width, 2))
+}
+
+/// Δt as "1 s", "100 ms", "20 ms".
+fn interval_label(s: f64) -> String {
+    if s >= 1.0 { format!("{s} s") } else { format!("{} ms", (s * 1e6).round() / 1e3) }
+}
+
+/// What the paper says at one Δt, where it says anything (its claims are
+/// qualitative; `spec/study.md` §6 lists which the model cannot produce), and
+/// what this run gives beside it: `ratio(profile)` is × MAC at the largest density.
+fn paper_claims(interval_s: f64, ratio: &dyn Fn(Profile) -> Option<f64>) -> Vec<(String, String)> {
+    let x = |p: Profile| ratio(p).map_or("-".to_string(), |r| format!("{}×", plain(r, 3)));
+    let mut claims = vec![(
+        "Remote ID detects ~2.5× more conflicts than collisions".to_string(),
+        format!("{} MAC", x(Profile::RemoteId)),
+    )];
+    if interval_s >= 1.0 {
+        let best_other = [Profile::Candidate1, Profile::Candidate2]
+            .into_iter()
+            .filter_map(|p| ratio(p).map(|r| (r, p)))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let here = match (ratio(Profile::Candidate3), best_other) {
+            (Some(c3), Some((other, p))) => format!(
+                "{}: {} MAC against {} for {}",
+                if c3 < other { "yes" } else { "no" },
+                x(Profile::Candidate3),
+                x(p),
+                p.as_str()
+            ),
+            _ => "-".to_string(),
+        };
+        claims.push(("Candidate 3 is the best".to_string(), here));
+    }
+    if (interval_s - 0.1).abs() < 1e-12 {
+        claims.push((
+            "Candidates 2 and 3 perform equally".to_string(),
+            format!("{} against {} MAC", x(Profile::Candidate2), x(Profile::Candidate3)),
+        ));
+    }
+    if interval_s <= 0.02 {
+        claims.push((
+            "Candidate 2 gives a minimal increase over MAC".to_string(),
+            format!("{} MAC", x(Profile::Candidate2)),
+        ));
+    }
+    claims
+}
+
+/// The terminal table: one block per Δt, a row per profile, a column per
+/// density (the rate per flight hour ± its 95 % interval), × MAC at the
+/// largest density, then the paper's claims at that Δt beside what the run
+/// gives. `--json` and the CSV keep full precision.
 pub fn results_table(config: &StudyConfig, rows: &[RateResult]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# ridx simulate: {} trajectories per density, error {}, takeoff {}, seed {}, {}",
+        "ridx simulate: {} trajectories per density; error {}, take-off {}, seed {}, {}",
         config.trajectories,
         config.error.as_str(),
         takeoff_str(config.takeoff),
         config.seed,
         if config.quantise { "over the wire" } else { "no quantisation" }
     );
-    let _ = writeln!(s, "# events per flight hour, Garwood exact 95 % interval; x MAC = events / MAC events");
+    let Some(&top) = config.densities_per_km2.iter().max_by(|a, b| a.total_cmp(b)) else { return s };
     let _ = writeln!(
         s,
-        "{:>8} {:>6} {:<19} {:>11} {:>12} {:>25} {:>8}  paper",
-        "density", "dt_s", "profile", "events", "per_FH", "95% interval", "x MAC"
+        "events per flight hour ± its 95 % interval (Garwood exact) at each density λ (aircraft per km²); × MAC at λ = {top}"
     );
-    for r in rows {
-        let ratio = r.ratio_to_mac.map_or("-".to_string(), |x| format!("{x:.3}"));
-        let _ = writeln!(
-            s,
-            "{:>8} {:>6} {:<19} {:>11} {:>12.4e} {:>12.4e}-{:<12.4e} {:>8}  {}",
-            r.density_per_km2,
-            r.interval_s,
-            r.profile.as_str(),
-            r.events,
-            r.per_flight_hour,
-            r.ci95[0],
-            r.ci95[1],
-            ratio,
-            paper_claim(r)
-        );
+    let find = |density: f64, interval: f64, profile: Profile| {
+        rows.iter().find(|r| r.density_per_km2 == density && r.interval_s == interval && r.profile == profile)
+    };
+    let profile_width = PROFILES.iter().map(|p| p.as_str().len()).max().unwrap_or(0);
+    for &interval in &config.intervals_s {
+        let cells: Vec<Vec<String>> = PROFILES
+            .iter()
+            .map(|&p| {
+                config
+                    .densities_per_km2
+                    .iter()
+                    .map(|&d| find(d, interval, p).map_or("-".to_string(), rate_cell))
+                    .collect()
+            })
+            .collect();
+        let headers: Vec<String> = config.densities_per_km2.iter().map(|d| format!("λ = {d}")).collect();
+        let widths: Vec<usize> = (0..headers.len())
+            .map(|i| {
+                cells.iter().map(|row| row[i].chars().count()).chain([headers[i].chars().count()]).max().unwrap_or(0)
+            })
+            .collect();
+        let _ = write!(s, "\nΔt = {}\n{:<profile_width$}", interval_label(interval), "profile");
+        for (h, w) in headers.iter().zip(&widths) {
+            let _ = write!(s, "  {h:>w$}");
+        }
+        let _ = writeln!(s, "  {:>6}", "× MAC");
+        let ratio = |p: Profile| find(top, interval, p).and_then(|r| r.ratio_to_mac);
+        for (&p, row) in PROFILES.iter().zip(&cells) {
+            let _ = write!(s, "{:<profile_width$}", p.as_str());
+            for (cell, w) in row.iter().zip(&widths) {
+                let _ = write!(s, "  {cell:>w$}");
+            }
+            let _ = writeln!(s, "  {:>6}", ratio(p).map_or("-".to_string(), |r| plain(r, 3)));
+        }
+        for (claim, here) in paper_claims(interval, &ratio) {
+            let _ = writeln!(s, "  the paper: {claim}; here: {here}");
+        }
     }
     s
 }
