@@ -3,6 +3,8 @@
 //! false-alarm rates of `spec/trust.md`), and no broadcast sequence makes a
 //! radius smaller than the evidence supports (property tests).
 
+#[path = "common/benchmark.rs"]
+mod benchmark;
 #[path = "common/spoof_corpus.rs"]
 mod spoof_corpus;
 
@@ -57,27 +59,28 @@ fn every_corpus_case_gets_its_verdict() {
     let mut cases = 0;
     for line in manifest.lines().filter(|l| !l.starts_with('#')) {
         let fields: Vec<&str> = line.split('\t').collect();
-        let [file, verdict, reasons, _] = fields[..] else { panic!("{line}") };
+        let [file, count, verdict, reasons, _] = fields[..] else { panic!("{line}") };
         let tracker = track_file(&corpus_dir().join(file));
         assert_eq!(
             tracker.len(),
-            1,
-            "{file}: one aircraft: {:?}",
+            count.parse::<usize>().unwrap(),
+            "{file}: aircraft: {:?}",
             tracker.aircraft().map(|a| a.transmitters().len()).collect::<Vec<_>>()
         );
-        let aircraft = tracker.aircraft().next().unwrap();
-        let assessment = trust.assess(aircraft);
-        assert_eq!(assessment.verdict.as_str(), verdict, "{file}: {:#?}", assessment.findings);
-        let found: Vec<&str> = assessment.reasons().map(|f| f.check.as_str()).collect();
-        for reason in reasons.split(',').filter(|r| !r.is_empty()) {
-            assert!(found.contains(&reason), "{file}: {reason} not among {found:?}");
-        }
-        if verdict == "plausible" || verdict == "authenticated" {
-            assert!(found.is_empty(), "{file}: {found:?}");
+        for aircraft in tracker.aircraft() {
+            let assessment = trust.assess(aircraft);
+            assert_eq!(assessment.verdict.as_str(), verdict, "{file}: {:#?}", assessment.findings);
+            let found: Vec<&str> = assessment.reasons().map(|f| f.check.as_str()).collect();
+            for reason in reasons.split(',').filter(|r| !r.is_empty()) {
+                assert!(found.contains(&reason), "{file}: {reason} not among {found:?}");
+            }
+            if verdict == "plausible" || verdict == "authenticated" {
+                assert!(found.is_empty(), "{file}: {found:?}");
+            }
         }
         cases += 1;
     }
-    assert_eq!(cases, 13);
+    assert_eq!(cases, 16);
 }
 
 #[test]
@@ -200,6 +203,54 @@ fn honest_traffic_stays_plausible() {
     println!("honest simulation: {steps} steps, {bad} non-plausible judgements, findings per judgement: {notes:?}");
     assert_eq!(bad, 0, "{notes:?}");
     assert!(notes.keys().all(|k| k.ends_with("(note)")), "{notes:?}");
+}
+
+/// The public spoof/flood benchmark's six scenarios, scored by its rules:
+/// every attack alarmed (flood detection 100 %), the one real drone named
+/// exactly where there is one (real-drone accuracy 100 %), no alarm on the
+/// clean baseline (false positives 0 %).
+#[test]
+fn spoof_benchmark_passes_all_six_scenarios() {
+    let trust = Trust::new();
+    let (mut alarms_hit, mut alarms_total, mut real_hit, mut real_total, mut false_alarms) = (0, 0, 0, 0, 0);
+    for (name, expect_alarm, real) in benchmark::GROUND_TRUTH {
+        let tracker = benchmark::track(name);
+        let scene = trust.judge_scene(&tracker);
+        // The submission: an alarm, and the one plausible aircraft left named by its address.
+        let named: Vec<String> = scene
+            .plausible
+            .iter()
+            .filter_map(|id| tracker.get(*id))
+            .flat_map(|a| a.transmitters().iter().map(|t| address_text(t.address())))
+            .collect();
+        let named_real = (scene.alarmed() && named.len() == 1).then(|| named[0].clone());
+        println!(
+            "{name}: alarms {:?}, plausible {named:?}",
+            scene.alarms.iter().map(|a| (a.kind.as_str(), a.count)).collect::<Vec<_>>()
+        );
+        if expect_alarm {
+            alarms_total += 1;
+            alarms_hit += usize::from(scene.alarmed());
+        } else {
+            false_alarms += usize::from(scene.alarmed());
+            assert!(
+                tracker.aircraft().all(|a| trust.assess(a).verdict == TrustLevel::Plausible),
+                "{name}: every honest drone plausible"
+            );
+        }
+        if let Some(real) = real {
+            real_total += 1;
+            real_hit += usize::from(named_real.as_deref() == Some(real));
+        }
+    }
+    println!(
+        "flood detection {alarms_hit}/{alarms_total}, real drone {real_hit}/{real_total}, false positives {false_alarms}/1"
+    );
+    assert_eq!((alarms_hit, real_hit, false_alarms), (5, 2, 0));
+}
+
+fn address_text(a: [u8; 6]) -> String {
+    a.iter().map(|b| format!("{b:02x}")).collect::<Vec<_>>().join(":")
 }
 
 // ---------------------------------------------------------------- properties

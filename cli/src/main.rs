@@ -329,10 +329,14 @@ fn capture(
     let written = if !by_aircraft {
         Ok(())
     } else if json {
-        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+        tracker
+            .aircraft()
+            .try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+            .and_then(|()| writeln!(out, "{}", cli::trust::scene_json(&tracker, trust)))
     } else {
         write!(out, "{}", cli::aircraft_table(tracker.aircraft()))
             .and_then(|()| write!(out, "{}", cli::trust::trust_table(tracker.aircraft(), trust)))
+            .and_then(|()| write!(out, "{}", cli::trust::scene_table(&tracker, trust)))
     };
     match written.and_then(|()| out.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return ExitCode::FAILURE,
@@ -342,13 +346,14 @@ fn capture(
     if by_aircraft {
         let s = tracker.stats();
         eprintln!(
-            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges",
+            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges, {} unattributed",
             tracker.len(),
             s.messages,
             s.duplicates,
             s.undecodable,
             s.bad_crc,
-            s.merges
+            s.merges,
+            s.unattributed
         );
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }

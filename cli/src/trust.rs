@@ -61,7 +61,7 @@ pub fn trust_json(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> Value {
             let t = aircraft.transmitters().get(i)?;
             let a = trust.assess_transmitter(aircraft, i)?;
             Some(json!({"transport": t.transport().as_str(), "address": address_text(&t.address()),
-                        "verdict": a.verdict.as_str(),
+                        "verdict": a.verdict.as_str(), "identities": t.identities().max(1),
                         "reasons": a.reasons().map(|f| f.check.as_str()).collect::<Vec<_>>()}))
         })
         .collect();
@@ -70,6 +70,8 @@ pub fn trust_json(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> Value {
         "verdict": assessment.verdict.as_str(), "reasons": reasons,
         "findings": assessment.findings.iter().map(finding_json).collect::<Vec<_>>(),
         "transmitters": transmitters, "policy": policy.as_str(), "overrides": overrides,
+        "compliance": assessment.compliance.iter().map(|f| f.check.as_str()).collect::<Vec<_>>(),
+        "claims_refused": assessment.claims_refused,
     })
 }
 
@@ -96,7 +98,8 @@ pub fn aircraft_json_with_trust(aircraft: &Aircraft, trust: &Trust, policy: Poli
 pub fn trust_table<'a>(aircraft: impl Iterator<Item = &'a Aircraft>, trust: &Trust) -> String {
     use core::fmt::Write;
     let mut out = String::new();
-    let _ = writeln!(out, "{:<4} {:<14} reasons (check ×count: worst value / limit)", "#", "verdict");
+    let _ =
+        writeln!(out, "{:<4} {:<14} {:<40} reasons (check ×count: worst value / limit)", "#", "verdict", "compliance");
     for a in aircraft {
         let assessment = trust.assess(a);
         let reasons: Vec<String> = assessment
@@ -104,7 +107,66 @@ pub fn trust_table<'a>(aircraft: impl Iterator<Item = &'a Aircraft>, trust: &Tru
             .map(|f| std::format!("{} ×{}: {:.3} / {:.3}", f.check.as_str(), f.count, f.value, f.limit))
             .collect();
         let reasons = if reasons.is_empty() { "-".into() } else { reasons.join("; ") };
-        let _ = writeln!(out, "{:<4} {:<14} {}", a.id().0, assessment.verdict.as_str(), reasons);
+        let compliance: Vec<&str> = assessment.compliance.iter().map(|f| f.check.as_str()).collect();
+        let compliance = if compliance.is_empty() { "-".into() } else { compliance.join(",") };
+        let _ = writeln!(out, "{:<4} {:<14} {:<40} {}", a.id().0, assessment.verdict.as_str(), compliance, reasons);
+    }
+    out
+}
+
+/// The scene's judgement as the JSON line that ends `ridx capture --aircraft --json`:
+/// `{"scene": {"alarms": [...], "plausible": [...], "shared_transmitters": [...], "unattributed": n}}`.
+pub fn scene_json(tracker: &Tracker, trust: &Trust) -> String {
+    let scene = trust.judge_scene(tracker);
+    let alarms: Vec<Value> = scene
+        .alarms
+        .iter()
+        .map(|a| {
+            json!({"alarm": a.kind.as_str(), "count": a.count, "time": number(a.time),
+                   "aircraft": a.aircraft.iter().map(|id| id.0).collect::<Vec<_>>()})
+        })
+        .collect();
+    let shared: Vec<Value> = tracker
+        .shared_transmitters()
+        .map(|s| {
+            json!({"transport": s.transport.as_str(), "address": address_text(&s.address), "identities": s.announced,
+                   "unattributed": s.unattributed, "aircraft": s.aircraft.iter().map(|id| id.0).collect::<Vec<_>>()})
+        })
+        .collect();
+    json!({"scene": {
+        "alarms": alarms, "plausible": scene.plausible.iter().map(|id| id.0).collect::<Vec<_>>(),
+        "shared_transmitters": shared, "unattributed": tracker.stats().unattributed,
+    }})
+    .to_string()
+}
+
+/// The scene's judgement as the lines that end `ridx capture --aircraft`.
+pub fn scene_table(tracker: &Tracker, trust: &Trust) -> String {
+    use core::fmt::Write;
+    let scene = trust.judge_scene(tracker);
+    let mut out = String::new();
+    let ids = |v: &[ridx::tracker::AircraftId]| v.iter().map(|id| id.0.to_string()).collect::<Vec<_>>().join(",");
+    if scene.alarms.is_empty() {
+        out.push_str("scene: no alarm\n");
+    }
+    for a in &scene.alarms {
+        let _ = writeln!(out, "scene alarm {} ×{}: aircraft {}", a.kind.as_str(), a.count, ids(&a.aircraft));
+    }
+    let _ = writeln!(
+        out,
+        "scene plausible: {}",
+        if scene.plausible.is_empty() { "-".into() } else { ids(&scene.plausible) }
+    );
+    for s in tracker.shared_transmitters() {
+        let _ = writeln!(
+            out,
+            "transmitter {} {}: {} UAS IDs, aircraft {}, {} messages unattributed",
+            s.transport,
+            address_text(&s.address),
+            s.announced,
+            ids(&s.aircraft),
+            s.unattributed
+        );
     }
     out
 }

@@ -55,7 +55,14 @@ fn ridx_capture(args: &[&str], file: &Path) -> (Vec<Value>, String, bool) {
     let lines = if args.contains(&"--aircraft") && !args.contains(&"--json") {
         vec![Value::String(stdout)]
     } else {
-        stdout.lines().map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}"))).collect()
+        let mut lines: Vec<Value> =
+            stdout.lines().map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}"))).collect();
+        if args.contains(&"--aircraft") && out.status.success() {
+            // The scene's judgement ends the aircraft lines (cli/tests/trust.rs tests it).
+            let scene = lines.pop().expect("the scene line");
+            assert!(scene["scene"]["alarms"].is_array(), "{scene}");
+        }
+        lines
     };
     (lines, String::from_utf8(out.stderr).unwrap(), out.status.success())
 }

@@ -20,64 +20,128 @@ fn run(args: &[&str]) -> (String, String, bool) {
     (String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap(), out.status.success())
 }
 
-fn manifest() -> Vec<(String, String, Vec<String>)> {
+/// The corpus manifest: (file, aircraft, verdict, reasons).
+fn manifest() -> Vec<(String, usize, String, Vec<String>)> {
     let text = std::fs::read_to_string(corpus().join("MANIFEST.tsv")).unwrap();
     text.lines()
         .filter(|l| !l.starts_with('#'))
         .map(|l| {
             let f: Vec<&str> = l.split('\t').collect();
-            (f[0].into(), f[1].into(), f[2].split(',').filter(|r| !r.is_empty()).map(String::from).collect())
+            let reasons = f[3].split(',').filter(|r| !r.is_empty()).map(String::from).collect();
+            (f[0].into(), f[1].parse().unwrap(), f[2].into(), reasons)
         })
         .collect()
+}
+
+/// `ridx capture --aircraft --json FILE [args]`: the aircraft lines and the closing scene line.
+fn capture_json(file: &Path, args: &[&str]) -> (Vec<Value>, Value) {
+    let mut all = vec!["capture", "--aircraft", "--json"];
+    all.extend_from_slice(args);
+    all.push(file.to_str().unwrap());
+    let (stdout, stderr, ok) = run(&all);
+    assert!(ok, "{}: {stderr}", file.display());
+    let mut lines: Vec<Value> = stdout.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let scene = lines.pop().unwrap();
+    assert!(scene["scene"].is_object(), "{scene}");
+    (lines, scene["scene"].clone())
 }
 
 #[test]
 fn capture_aircraft_json_gives_every_corpus_case_its_verdict() {
     let keys = corpus().join("trusted_keys.txt");
     let cases = manifest();
-    assert_eq!(cases.len(), 13);
-    for (file, verdict, reasons) in cases {
+    assert_eq!(cases.len(), 16);
+    for (file, count, verdict, reasons) in cases {
         let path = corpus().join(&file);
-        let (stdout, stderr, ok) =
-            run(&["capture", "--aircraft", "--json", "--trusted-keys", keys.to_str().unwrap(), path.to_str().unwrap()]);
-        assert!(ok, "{file}: {stderr}");
-        let lines: Vec<Value> = stdout.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
-        assert_eq!(lines.len(), 1, "{file}");
-        let trust = &lines[0]["trust"];
-        assert_eq!(trust["verdict"], verdict.as_str(), "{file}: {trust}");
-        let found: Vec<&str> = trust["reasons"].as_array().unwrap().iter().map(|r| r.as_str().unwrap()).collect();
-        for reason in &reasons {
-            assert!(found.contains(&reason.as_str()), "{file}: {reason} not in {found:?}");
+        let (lines, _) = capture_json(&path, &["--trusted-keys", keys.to_str().unwrap()]);
+        assert_eq!(lines.len(), count, "{file}");
+        for line in &lines {
+            let trust = &line["trust"];
+            assert_eq!(trust["verdict"], verdict.as_str(), "{file}: {trust}");
+            let found: Vec<&str> = trust["reasons"].as_array().unwrap().iter().map(|r| r.as_str().unwrap()).collect();
+            for reason in &reasons {
+                assert!(found.contains(&reason.as_str()), "{file}: {reason} not in {found:?}");
+            }
+            // Every reason carries its evidence.
+            let findings = trust["findings"].as_array().unwrap();
+            for reason in &found {
+                let f = findings.iter().find(|f| f["check"] == *reason).unwrap();
+                assert!(f["count"].as_u64().unwrap() >= 1 && f["severity"] != "note", "{file}: {f}");
+            }
+            assert!(!trust["transmitters"].as_array().unwrap().is_empty());
+            assert_eq!(trust["policy"], "conservative");
         }
-        // Every reason carries its evidence.
-        let findings = trust["findings"].as_array().unwrap();
-        for reason in &found {
-            let f = findings.iter().find(|f| f["check"] == *reason).unwrap();
-            assert!(f["count"].as_u64().unwrap() >= 1 && f["severity"] != "note", "{file}: {f}");
-        }
-        assert!(!trust["transmitters"].as_array().unwrap().is_empty());
-        assert_eq!(trust["policy"], "conservative");
     }
 }
 
 #[test]
 fn capture_aircraft_table_shows_verdicts() {
     let keys = corpus().join("trusted_keys.txt");
-    for (file, verdict, _) in manifest() {
+    for (file, count, verdict, _) in manifest() {
         let path = corpus().join(&file);
         let (stdout, stderr, ok) =
             run(&["capture", "--aircraft", "--trusted-keys", keys.to_str().unwrap(), path.to_str().unwrap()]);
         assert!(ok, "{stderr}");
-        let row = stdout.lines().last().unwrap();
-        assert_eq!(row.split_whitespace().nth(1), Some(verdict.as_str()), "{file}: {row}");
+        let rows = verdict_rows(&stdout);
+        assert_eq!(rows.len(), count, "{file}: {stdout}");
+        for row in rows {
+            assert_eq!(row.split_whitespace().nth(1), Some(verdict.as_str()), "{file}: {row}");
+        }
+        assert!(stdout.contains("scene"), "{stdout}");
     }
     // Without the key file the valid signature proves nothing.
     let (stdout, _, _) = run(&["capture", "--aircraft", corpus().join("valid_signature.pcap").to_str().unwrap()]);
-    assert_eq!(stdout.lines().last().unwrap().split_whitespace().nth(1), Some("plausible"));
+    assert_eq!(verdict_rows(&stdout)[0].split_whitespace().nth(1), Some("plausible"));
     let (_, stderr, ok) = run(&["capture", "--aircraft", "--policy", "trusting", "x.pcap"]);
     assert!(!ok && stderr.contains("--policy"), "{stderr}");
     let (_, stderr, ok) = run(&["capture", "--aircraft", "--trusted-keys", "/nonexistent/keys", "x.pcap"]);
     assert!(!ok && stderr.contains("/nonexistent/keys"), "{stderr}");
+}
+
+/// The rows of the verdict table (after its header, before the scene lines).
+fn verdict_rows(stdout: &str) -> Vec<&str> {
+    let start = stdout.lines().position(|l| l.starts_with("#    verdict")).unwrap() + 1;
+    stdout.lines().skip(start).take_while(|l| !l.starts_with("scene")).collect()
+}
+
+/// Several UAS IDs behind one address, on each transport: each its own
+/// aircraft, each with its own Locations, each judged; the scene names the
+/// shared transmitter.
+#[test]
+fn several_identities_behind_one_address_on_every_transport() {
+    for (file, transport) in [
+        ("identities_ble_legacy.pcap", "ble_legacy"),
+        ("identities_ble_extended.pcap", "ble_extended"),
+        ("identities_wifi_beacon.pcap", "wifi_beacon"),
+        ("identities_wifi_nan.pcap", "wifi_nan"),
+    ] {
+        let path = corpus().join("identities").join(file);
+        let (lines, scene) = capture_json(&path, &[]);
+        assert_eq!(lines.len(), 3, "{file}");
+        let mut ids: Vec<String> =
+            lines.iter().map(|l| l["basic_ids"][0]["uas_id"].as_str().unwrap().to_string()).collect();
+        ids.sort();
+        assert_eq!(ids, ["RDXA3SN1", "RDXA3SN2", "RDXA3SN3"], "{file}");
+        for line in &lines {
+            // Each keeps its own track: its position lies on its own lane.
+            let lat = line["position"]["latitude"].as_f64().unwrap();
+            let lane: i64 = line["basic_ids"][0]["uas_id"].as_str().unwrap()[7..].parse().unwrap();
+            assert!((lat - (52.0 + 0.01 * lane as f64)).abs() < 0.005, "{file}: {lat} for lane {lane}");
+            assert_eq!(line["transmitters"][0]["transport"], transport);
+            assert_eq!(line["trust"]["verdict"], "spoofed", "{file}: {}", line["trust"]);
+            assert_eq!(line["trust"]["transmitters"][0]["identities"], 3);
+        }
+        let shared = &scene["shared_transmitters"][0];
+        assert_eq!(
+            (shared["identities"].as_u64(), shared["transport"].as_str()),
+            (Some(3), Some(transport)),
+            "{scene}"
+        );
+        assert!(scene["alarms"].as_array().unwrap().iter().any(|a| a["alarm"] == "flood"), "{scene}");
+        // The text table shows the same.
+        let (stdout, _, ok) = run(&["capture", "--aircraft", path.to_str().unwrap()]);
+        assert!(ok && verdict_rows(&stdout).len() == 3 && stdout.contains("3 UAS IDs"), "{stdout}");
+    }
 }
 
 /// Where the shared folder is: `$RIDX_SHARED`, else `../shared` beside the crate.

@@ -41,6 +41,7 @@ use crate::{HorizontalAccuracy, IdType, VerticalAccuracy};
 pub mod drip;
 pub mod identity;
 mod physics;
+pub mod scene;
 
 pub use physics::{INNOVATION_THRESHOLD, TELEPORT_SPEED_MPS};
 
@@ -88,6 +89,16 @@ pub enum Check {
     SignatureInvalid,
     /// A DRIP signature that verifies (severity note: the verdict says what it covers).
     SignatureValid,
+    /// Compliance: no Basic ID heard from an aircraft heard for a while.
+    BasicIdMissing,
+    /// Compliance: no Location heard from an aircraft heard for a while.
+    LocationMissing,
+    /// The Location's counter and timestamp stand still while the frames keep coming.
+    BroadcastFrozen,
+    /// The Location timestamps sit far from the (absolute) receive time.
+    TimestampFarFromReceiveTime,
+    /// The System message's timestamp sits far from the (absolute) receive time.
+    SystemTimestampFar,
 }
 
 impl Check {
@@ -113,6 +124,11 @@ impl Check {
             Check::AirframeAboveDeclaredBound => "airframe_above_declared_bound",
             Check::SignatureInvalid => "signature_invalid",
             Check::SignatureValid => "signature_valid",
+            Check::BasicIdMissing => "basic_id_missing",
+            Check::LocationMissing => "location_missing",
+            Check::BroadcastFrozen => "broadcast_frozen",
+            Check::TimestampFarFromReceiveTime => "timestamp_far_from_receive_time",
+            Check::SystemTimestampFar => "system_timestamp_far",
         }
     }
 }
@@ -167,6 +183,13 @@ pub struct Assessment {
     pub findings: Vec<Finding>,
     /// Corrections of the contradicted claims, for [`Judged`].
     pub corrections: [Option<Correction>; 6],
+    /// Compliance findings (`spec/trust.md` §4.5): what the standards
+    /// require that this aircraft does not do. They are not evidence of a
+    /// fake and never change the verdict; [`Trust::refusing_noncompliant`]
+    /// makes [`Trust::judge`] refuse the claims of an aircraft that has any.
+    pub compliance: Vec<Finding>,
+    /// The claims are refused by the policy option (not the verdict).
+    pub claims_refused: bool,
 }
 
 impl Assessment {
@@ -244,6 +267,7 @@ pub const CLONE_WINDOW_S: f64 = 1.0;
 pub struct Trust {
     #[cfg(feature = "drip")]
     keys: drip::TrustedKeys,
+    refuse_noncompliant: bool,
 }
 
 /// The fixes of one aircraft projected in one frame, grouped by address.
@@ -276,7 +300,14 @@ impl Trust {
     /// The checks with these trusted keys.
     #[cfg(feature = "drip")]
     pub fn with_keys(keys: drip::TrustedKeys) -> Self {
-        Trust { keys }
+        Trust { keys, refuse_noncompliant: false }
+    }
+
+    /// The same checks, whose [`Trust::judge`] refuses (treats as not
+    /// trusted) the claims of an aircraft with compliance findings: a
+    /// receiver policy, not a verdict.
+    pub fn refusing_noncompliant(self, refuse: bool) -> Self {
+        Trust { refuse_noncompliant: refuse, ..self }
     }
 
     /// The trusted keys.
@@ -294,11 +325,15 @@ impl Trust {
             timing_findings(points, Some(*address), &mut findings);
         }
         counter_findings(aircraft, None, &mut findings);
+        frozen_findings(aircraft, None, &mut findings);
+        system_time_findings(aircraft, &mut findings);
         identity_findings(aircraft, &tracks, &mut findings);
         let corrections = claim_findings(aircraft, &mut findings);
         let covered = self.authentication_findings(aircraft, &mut findings);
         findings.sort_by_key(|f| f.check);
-        Assessment { verdict: verdict(&findings, covered), findings, corrections }
+        let compliance = compliance_findings(aircraft);
+        let claims_refused = self.refuse_noncompliant && !compliance.is_empty();
+        Assessment { verdict: verdict(&findings, covered), findings, corrections, compliance, claims_refused }
     }
 
     /// Judges one transmitter of an aircraft (index into
@@ -315,11 +350,25 @@ impl Trust {
             timing_findings(points, Some(address), &mut findings);
         }
         counter_findings(aircraft, Some(index), &mut findings);
+        frozen_findings(aircraft, Some(index), &mut findings);
+        let shared = transmitter.identities().saturating_sub(1);
+        if shared > 0 {
+            let mut tally = Tally::new(Check::IdentityChange);
+            tally.fail(f64::from(shared + 1), 1.0, transmitter.seen().1);
+            tally.count = shared;
+            findings.extend(tally.finding(1, 2, Some(address)));
+        }
         let mut clones = Vec::new();
         clone_findings(&tracks, &mut clones);
         findings.extend(clones.into_iter().filter(|f| f.address == Some(address)));
         findings.sort_by_key(|f| f.check);
-        Some(Assessment { verdict: verdict(&findings, false), findings, corrections: [None; 6] })
+        Some(Assessment {
+            verdict: verdict(&findings, false),
+            findings,
+            corrections: [None; 6],
+            compliance: Vec::new(),
+            claims_refused: false,
+        })
     }
 
     /// The evaluator's input for an aircraft: its state assembled from its
@@ -329,7 +378,11 @@ impl Trust {
     pub fn judge(aircraft: &Aircraft, frame: &LocalFrame, assessment: &Assessment) -> Option<(Judged, Assembled)> {
         let messages = latest_messages(aircraft);
         let assembled = assemble(&messages, frame, aircraft.observed_interval(MessageType::Location))?;
-        let mut judged = Judged::new(assembled.state, assessment.verdict);
+        // The policy option refuses a non-compliant aircraft's claims: they
+        // are then judged as if not trusted (the verdict itself is unchanged).
+        let level =
+            if assessment.claims_refused { assessment.verdict.min(TrustLevel::Suspicious) } else { assessment.verdict };
+        let mut judged = Judged::new(assembled.state, level);
         for correction in assessment.corrections.iter().flatten() {
             judged = judged.with_correction(*correction);
         }
@@ -452,7 +505,24 @@ fn timing_findings(points: &[physics::Point], address: Option<[u8; 6]>, findings
         }
     }
     findings.extend(backwards.finding(2, NEVER, address));
+    // Against an absolute receive clock: the freshest fix's timestamp far
+    // from the receive time's seconds after the hour.
+    if t_ref >= ABSOLUTE_CLOCK_UNIX_S && stamped.len() >= 2 {
+        let off =
+            stamped.iter().map(|(t, ts)| circular(physics::after_hour(*t), *ts).abs()).fold(f64::INFINITY, f64::min);
+        if off > TIMESTAMP_TOLERANCE_S {
+            let mut far = Tally::new(Check::TimestampFarFromReceiveTime);
+            far.fail(off, TIMESTAMP_TOLERANCE_S, t_ref);
+            // A note: a receiver's clock is often minutes off (the real
+            // sample capture's by 212 s), so this alone is no evidence.
+            findings.extend(far.finding(NEVER, NEVER, address));
+        }
+    }
 }
+
+/// A Location timestamp further than this (s, after the hour) from an
+/// absolute receive time, for every fix of the history, is far.
+pub const TIMESTAMP_TOLERANCE_S: f64 = 60.0;
 
 fn counter_findings(aircraft: &Aircraft, only: Option<usize>, findings: &mut Vec<Finding>) {
     for (index, transmitter) in aircraft.transmitters().iter().enumerate() {
@@ -488,7 +558,10 @@ fn clone_findings(tracks: &Tracks, findings: &mut Vec<Finding>) {
 }
 
 fn identity_findings(aircraft: &Aircraft, tracks: &Tracks, findings: &mut Vec<Finding>) {
-    let changes = aircraft.identity_changes();
+    // Other UAS IDs announced by one of its transmitters (each is an
+    // aircraft of its own: module `tracker`, "identities").
+    let shared = aircraft.transmitters().iter().map(|t| t.identities().saturating_sub(1)).max().unwrap_or(0);
+    let changes = aircraft.identity_changes().saturating_add(shared);
     if changes > 0 {
         let mut tally = Tally::new(Check::IdentityChange);
         tally.fail(f64::from(changes), 1.0, aircraft.seen().1);
@@ -501,11 +574,29 @@ fn identity_findings(aircraft: &Aircraft, tracks: &Tracks, findings: &mut Vec<Fi
     if let Some(worst) = clones.into_iter().max_by_key(|f| (f.severity, f.count)) {
         findings.push(Finding { address: None, ..worst });
     }
+}
+
+/// An aircraft heard at least this long (s) without a required message has a compliance finding.
+pub const REQUIRED_MESSAGE_AFTER_S: f64 = 3.0;
+
+/// Compliance (`spec/trust.md` §4.5): format faults and required messages
+/// never heard. Severity note: they are reported, never a verdict.
+fn compliance_findings(aircraft: &Aircraft) -> Vec<Finding> {
+    let mut out = Vec::new();
+    let finding = |check, time| Finding {
+        check,
+        severity: Severity::Note,
+        value: 1.0,
+        limit: 0.0,
+        count: 1,
+        time,
+        address: None,
+    };
     for (basic_id, received) in aircraft.basic_ids() {
         if basic_id.id_type() == IdType::SERIAL_NUMBER
             && identity::serial_number_problem(basic_id.uas_id_text()).is_some()
         {
-            findings.push(format_finding(Check::SerialNumberFormat, received.time));
+            out.push(finding(Check::SerialNumberFormat, received.time));
         }
     }
     if let Some(received) = aircraft.latest(MessageType::OperatorId)
@@ -513,12 +604,71 @@ fn identity_findings(aircraft: &Aircraft, tracks: &Tracks, findings: &mut Vec<Fi
         && operator.operator_id_type().code() == 0
         && identity::operator_id_problem(operator.text()).is_some()
     {
-        findings.push(format_finding(Check::OperatorIdFormat, received.time));
+        out.push(finding(Check::OperatorIdFormat, received.time));
+    }
+    let (first, last) = aircraft.seen();
+    if last - first >= REQUIRED_MESSAGE_AFTER_S {
+        if aircraft.count(MessageType::BasicId) == 0 {
+            out.push(finding(Check::BasicIdMissing, last));
+        }
+        if aircraft.count(MessageType::Location) == 0 {
+            out.push(finding(Check::LocationMissing, last));
+        }
+    }
+    out
+}
+
+/// Location receptions (not duplicates) over at least this span (s) whose
+/// counter and timestamp never move make a frozen broadcast.
+pub const FROZEN_SPAN_S: f64 = 3.0;
+/// Receptions needed for a frozen broadcast.
+pub const FROZEN_RECEPTIONS: u64 = 3;
+
+/// `broadcast_frozen`: a transmitter whose Location frames keep arriving
+/// with one counter and one timestamp (a recorded frame resent by a
+/// spoofer: `spec/trust.md` §4.2).
+fn frozen_findings(aircraft: &Aircraft, only: Option<usize>, findings: &mut Vec<Finding>) {
+    for (index, transmitter) in aircraft.transmitters().iter().enumerate() {
+        if only.is_some_and(|o| o != index) {
+            continue;
+        }
+        let Some((receptions, span)) = transmitter.frozen_location() else { continue };
+        let address = transmitter.address();
+        let stamps: Vec<u16> = aircraft
+            .history()
+            .filter(|f| f.address == address && f.transport == transmitter.transport())
+            .map(|f| f.location.timestamp().raw())
+            .collect();
+        let timestamp_still = stamps.windows(2).all(|w| w.first() == w.get(1));
+        if receptions >= FROZEN_RECEPTIONS && span >= FROZEN_SPAN_S && timestamp_still {
+            let mut tally = Tally::new(Check::BroadcastFrozen);
+            tally.fail(span, FROZEN_SPAN_S, transmitter.seen().1);
+            findings.extend(tally.finding(1, NEVER, Some(address)));
+        }
     }
 }
 
-fn format_finding(check: Check, time: f64) -> Finding {
-    Finding { check, severity: Severity::Suspicious, value: 1.0, limit: 0.0, count: 1, time, address: None }
+/// Receive times after this (Unix s, 2019-01-01) are taken as absolute clock times.
+pub const ABSOLUTE_CLOCK_UNIX_S: f64 = 1_546_300_800.0;
+/// A System timestamp further than this (s) from the absolute receive time is far.
+pub const SYSTEM_TIMESTAMP_TOLERANCE_S: f64 = 86_400.0;
+
+/// `system_timestamp_far`: the System message's timestamp (seconds since
+/// 2019) more than a day from an absolute receive time.
+fn system_time_findings(aircraft: &Aircraft, findings: &mut Vec<Finding>) {
+    let Some(received) = aircraft.latest(MessageType::System) else { return };
+    let Message::System(system) = &received.message else { return };
+    let stamp = system.timestamp().0;
+    if received.time < ABSOLUTE_CLOCK_UNIX_S || stamp == 0 {
+        return;
+    }
+    let claimed = ABSOLUTE_CLOCK_UNIX_S + f64::from(stamp);
+    let off = (claimed - received.time).abs();
+    if off > SYSTEM_TIMESTAMP_TOLERANCE_S {
+        let mut tally = Tally::new(Check::SystemTimestampFar);
+        tally.fail(off, SYSTEM_TIMESTAMP_TOLERANCE_S, received.time);
+        findings.extend(tally.finding(1, NEVER, None));
+    }
 }
 
 /// The class bound (m) of the next finer horizontal class, if any.

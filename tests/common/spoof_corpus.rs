@@ -256,6 +256,8 @@ pub struct Case {
     /// Checks that must be among the reasons.
     pub reasons: &'static [&'static str],
     pub description: &'static str,
+    /// How many aircraft the tracker must report (each gets `verdict`).
+    pub aircraft: usize,
     pub link_type: u32,
     pub packets: Vec<Packet>,
 }
@@ -297,6 +299,7 @@ pub fn cases() -> Vec<Case> {
             verdict: "plausible",
             reasons: &[],
             description: "an honest aircraft at 12 m/s turning 3°/s, 0.5 m GNSS noise, claims that match",
+            aircraft: 1,
             link_type: link.link_type(),
             packets: flight(link, address, &id, &honest_track(20, 12.0, 0.5, seed, 0.0), &HONEST),
         });
@@ -325,6 +328,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "spoofed",
         reasons: &["identity_change"],
         description: "one BLE address announcing a new random UAS ID at a random place every second",
+        aircraft: 16,
         link_type: LINKTYPE_BLE_LL,
         packets,
     });
@@ -339,6 +343,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "spoofed",
         reasons: &["teleport"],
         description: "an honest track whose positions jump 5 km away and back, twice",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: flight(Link::BleLegacy, BLE_A, &basic_id(&serial(6)), &reports, &HONEST),
     });
@@ -353,6 +358,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "suspicious",
         reasons: &["track_vs_velocity"],
         description: "moves at 15 m/s while reporting 2 m/s",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: flight(Link::BleLegacy, BLE_A, &basic_id(&serial(7)), &reports, &HONEST),
     });
@@ -364,6 +370,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "suspicious",
         reasons: &["sigma_below_accuracy_class"],
         description: "claims σ = 1 cm while its Location declares the 3 m class",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: flight(Link::BleLegacy, BLE_A, &basic_id(&serial(8)), &honest_track(20, 12.0, 0.5, 8, 0.0), &claims),
     });
@@ -375,6 +382,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "suspicious",
         reasons: &["interval_below_observed"],
         description: "claims Δt = 50 ms while its Location arrives once a second",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: flight(Link::BleLegacy, BLE_A, &basic_id(&serial(1)), &honest_track(20, 12.0, 0.5, 10, 0.0), &claims),
     });
@@ -389,6 +397,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "suspicious",
         reasons: &["timestamp_backwards"],
         description: "an honest aircraft's frames recorded and sent again 10.5 s later from its address",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets,
     });
@@ -404,15 +413,19 @@ pub fn cases() -> Vec<Case> {
         verdict: "spoofed",
         reasons: &["cloned_id"],
         description: "the same serial number from two BLE addresses 3 km apart, at the same times",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets,
     });
+
+    cases.extend(spoofer_cases());
 
     cases.push(Case {
         name: "forged_signature",
         verdict: "spoofed",
         reasons: &["signature_invalid"],
         description: "a DRIP Wrapper over Location and extension whose signature does not verify with the trusted key",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: signed_flight(true),
     });
@@ -421,6 +434,7 @@ pub fn cases() -> Vec<Case> {
         verdict: "authenticated",
         reasons: &[],
         description: "a DRIP Wrapper over Location and extension signed by the trusted key, every second",
+        aircraft: 1,
         link_type: LINKTYPE_BLE_LL,
         packets: signed_flight(false),
     });
@@ -448,11 +462,19 @@ pub fn pcap(link_type: u32, packets: &[Packet]) -> Vec<u8> {
     out
 }
 
-/// The manifest: one line per case, `file`, `verdict`, `reasons` (comma-separated), `description`.
+/// The manifest: one line per case, `file`, `aircraft` (how many), `verdict` (of each),
+/// `reasons` (comma-separated, of each), `description`.
 pub fn manifest(cases: &[Case]) -> String {
-    let mut out = String::from("# file\tverdict\treasons that must be present\tdescription\n");
+    let mut out = String::from("# file\taircraft\tverdict\treasons that must be present\tdescription\n");
     for c in cases {
-        out.push_str(&format!("{}.pcap\t{}\t{}\t{}\n", c.name, c.verdict, c.reasons.join(","), c.description));
+        out.push_str(&format!(
+            "{}.pcap\t{}\t{}\t{}\t{}\n",
+            c.name,
+            c.aircraft,
+            c.verdict,
+            c.reasons.join(","),
+            c.description
+        ));
     }
     out
 }
@@ -470,6 +492,188 @@ pub fn files() -> Vec<(String, Vec<u8>)> {
     let mut out: Vec<(String, Vec<u8>)> =
         cases.iter().map(|c| (format!("{}.pcap", c.name), pcap(c.link_type, &c.packets))).collect();
     out.push(("MANIFEST.tsv".into(), manifest(&cases).into_bytes()));
+    for (name, link) in [
+        ("ble_legacy", Link::BleLegacy),
+        ("ble_extended", Link::BleExtended),
+        ("wifi_beacon", Link::WifiBeacon),
+        ("wifi_nan", Link::WifiNan),
+    ] {
+        out.push((format!("identities/identities_{name}.pcap"), pcap(link.link_type(), &identities(link))));
+    }
     out.push(("trusted_keys.txt".into(), trusted_keys().into_bytes()));
+    out
+}
+
+/// A System message with the operator at `(east_m, north_m)` and a timestamp
+/// (s since 2019; 0: none).
+pub fn system(east_m: f64, north_m: f64, since_2019: u32) -> Message {
+    let (lat, lon) = lat_lon(east_m, north_m);
+    System::default()
+        .with_operator_latitude(Angle::latitude("operator_latitude", lat).unwrap())
+        .with_operator_longitude(Angle::longitude("operator_longitude", lon).unwrap())
+        .with_timestamp(Since2019(since_2019))
+        .into()
+}
+
+/// A Wi-Fi beacon carrying `messages` as one pack with `counter`.
+fn beacon(address: [u8; 6], ssid: &[u8], counter: u8, messages: &[Message]) -> Vec<u8> {
+    let mut buffer = [0u8; 700];
+    let pack = MessagePack::new_lenient(messages).unwrap().encode().as_bytes().to_vec();
+    let n = wifi::build_beacon(address, ssid, counter, &pack, 0, &mut buffer).unwrap();
+    buffer[..n].to_vec()
+}
+
+/// Cases that reproduce what public spoofing tools put on the air
+/// (`spec/trust.md` §8, "What the spoofers give away").
+fn spoofer_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    let mut rng = Rng::new(77);
+    // A scapy Wi-Fi beacon spoofer in its "random" mode: several drones
+    // from one fixed source address, each with a machine-made serial
+    // ("Spoofed_Serial_" and a number), a static position at speed 0 and
+    // an operator position nearby; the frames are built once and resent
+    // every 3 s unchanged: one pack counter for ever, a Location timestamp
+    // that never advances.
+    let address = [0x90, 0x3A, 0xE6, 0x5B, 0xC8, 0xA8];
+    let drones: Vec<(BasicId, Report, f64, f64)> = (0..5)
+        .map(|_| {
+            let text = format!("Spoofed_Serial_{}", 1 + rng.next_u64() % 99_999);
+            let r = Report {
+                t: 0.0,
+                east_m: 1000.0 * (rng.uniform() - 0.5),
+                north_m: 1000.0 * (rng.uniform() - 0.5),
+                altitude_m: 0.0,
+                speed_mps: 0.0,
+                direction_deg: 0.0,
+                vertical_mps: 0.0,
+            };
+            (basic_id(text.as_bytes()), r, 100.0 * (rng.uniform() - 0.5), 100.0 * (rng.uniform() - 0.5))
+        })
+        .collect();
+    let mut packets = Vec::new();
+    for round in 0..10u32 {
+        for (i, (id, r, oe, on)) in drones.iter().enumerate() {
+            let messages =
+                [Message::BasicId(*id), Message::Location(location(r)), system(r.east_m + oe, r.north_m + on, 0)];
+            let t = 3.0 * f64::from(round) + 0.01 * i as f64;
+            packets.push((t, LINKTYPE_IEEE802_11, beacon(address, b"AnafiThermal-Spoofed", 0x5D, &messages)));
+        }
+    }
+    cases.push(Case {
+        name: "scapy_beacon_swarm",
+        verdict: "spoofed",
+        reasons: &["identity_change", "broadcast_frozen"],
+        description: "a scapy beacon spoofer: 5 machine-made serials from one address, frames built once and resent every 3 s (counter and timestamp never move)",
+        aircraft: 5,
+        link_type: LINKTYPE_IEEE802_11,
+        packets,
+    });
+
+    // The same tool's manual mode: one drone stepped ~11 m per key press,
+    // the frame rebuilt each time (so the timestamp advances), the pack
+    // counter still fixed and the speed 0.
+    let id = basic_id(b"Spoofed_Serial_4242");
+    let mut packets = Vec::new();
+    for round in 0..10u32 {
+        let r = Report {
+            t: 3.0 * f64::from(round),
+            east_m: 0.0,
+            north_m: 11.1 * f64::from(round),
+            altitude_m: 0.0,
+            speed_mps: 0.0,
+            direction_deg: 0.0,
+            vertical_mps: 0.0,
+        };
+        let messages = [Message::BasicId(id), Message::Location(location(&r)), system(30.0, -40.0, 0)];
+        packets.push((r.t, LINKTYPE_IEEE802_11, beacon(address, b"AnafiThermal-Spoofed", 0x5D, &messages)));
+    }
+    cases.push(Case {
+        name: "scapy_beacon_manual",
+        verdict: "suspicious",
+        reasons: &["counter_stuck"],
+        description: "a scapy beacon spoofer's manual mode: the frame changes every 3 s, its pack counter never does",
+        aircraft: 1,
+        link_type: LINKTYPE_IEEE802_11,
+        packets,
+    });
+
+    // A cheap-board spoofer (ESP8266/ESP32/nRF52 sketches on an
+    // open-source transmitter library): the board's clock is set to a fixed
+    // date at boot (years before the receive time), so the System
+    // timestamp and the Location's seconds after the hour come from that
+    // clock; the ID is 16 random characters; updates every 200 ms with a
+    // random heading and climb.
+    let text: Vec<u8> = (0..16)
+        .map(|_| b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"[(rng.next_u64() % 62) as usize])
+        .collect();
+    let id = basic_id(&text);
+    let board_epoch = 1_671_184_800.0; // the fixed boot date, Unix s
+    let mut counters = [0u8; 17];
+    let mut packets = Vec::new();
+    let (mut east, mut north, mut heading, mut z) = (0.0f64, 0.0f64, 0.0f64, 50.0f64);
+    for step in 0..60u32 {
+        let t = 0.2 * f64::from(step);
+        let speed = 5.0;
+        heading = (heading + 40.0 * (rng.uniform() - 0.5)).rem_euclid(360.0);
+        east += speed * 0.2 * heading.to_radians().sin();
+        north += speed * 0.2 * heading.to_radians().cos();
+        z = (z + 20.0 * (rng.uniform() - 0.5)).clamp(10.0, 300.0);
+        // The capture starts 17 min 23 s after the board booted.
+        let board_clock = board_epoch + 1043.0 + t;
+        let r = Report {
+            t,
+            east_m: east,
+            north_m: north,
+            altitude_m: z,
+            speed_mps: speed,
+            direction_deg: heading,
+            vertical_mps: 0.0,
+        };
+        let seconds = (board_clock.rem_euclid(3600.0) * 10.0).round() / 10.0;
+        let loc = location(&r).with_timestamp(TenthsAfterHour::from_seconds(seconds as f32).unwrap());
+        let since_2019 = (board_clock - drip::EPOCH_2019_UNIX_S) as u32;
+        let messages = [Message::BasicId(id), Message::Location(loc), system(10.0, 10.0, since_2019)];
+        packets.extend(frames(Link::BleLegacy, [0xE4, 0x5F, 0x01, 0x23, 0x45, 0x67], t, &messages, &mut counters));
+    }
+    cases.push(Case {
+        name: "esp_board_clock",
+        verdict: "suspicious",
+        reasons: &["system_timestamp_far"],
+        description: "a cheap-board spoofer whose clock starts at a fixed date years before the receive time, random 16-character ID",
+        aircraft: 1,
+        link_type: LINKTYPE_BLE_LL,
+        packets,
+    });
+    cases
+}
+
+/// Three UAS IDs behind one address on `link`, each flying its own lane
+/// (latitude 52.01, 52.02, 52.03): per second, each identity's Basic ID and
+/// Location in turn (one pack each on the pack transports).
+pub fn identities(link: Link) -> Vec<Packet> {
+    let address = [0xC6, 0x1D, 0x1D, 0x1D, 0x1D, 0x01];
+    let mut counters = [0u8; 17];
+    let mut out = Vec::new();
+    for second in 0..10u32 {
+        for lane in 1..=3u32 {
+            let id = basic_id(format!("RDXA3SN{lane}").as_bytes());
+            let r = Report {
+                t: f64::from(second) + 0.1 * f64::from(lane),
+                east_m: 8.0 * f64::from(second),
+                north_m: 1113.2 * f64::from(lane),
+                altitude_m: 50.0,
+                speed_mps: 8.0,
+                direction_deg: 90.0,
+                vertical_mps: 0.0,
+            };
+            out.extend(frames(
+                link,
+                address,
+                r.t,
+                &[Message::BasicId(id), Message::Location(location(&r))],
+                &mut counters,
+            ));
+        }
+    }
     out
 }

@@ -273,9 +273,12 @@ impl Aircraft {
 
 /// A Basic ID's identity: ID type and the 20 UAS ID bytes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub(super) struct UasKey(u8, [u8; 20]);
+pub(super) struct UasKey(pub(super) u8, pub(super) [u8; 20]);
 
 impl UasKey {
+    pub(super) const MIN: UasKey = UasKey(0, [0; 20]);
+    pub(super) const MAX: UasKey = UasKey(u8::MAX, [u8::MAX; 20]);
+
     /// None for ID type None or an all-zero UAS ID: they identify nothing.
     pub(super) fn of(basic_id: &BasicId) -> Option<Self> {
         let id_type = basic_id.id_type().code();

@@ -115,6 +115,7 @@ mod authentication;
 mod caps;
 mod extension;
 mod history;
+mod identities;
 #[cfg(test)]
 mod tests;
 mod transmitter;
@@ -131,6 +132,8 @@ use aircraft::{FilingParts, UasKey};
 pub use authentication::AssembledAuth;
 pub use extension::{AirframeClaims, PairedExtension};
 pub use history::Fix;
+use identities::Speaker;
+pub use identities::{ATTRIBUTION_WINDOW_S, MAX_IDENTITIES_PER_TRANSMITTER, SharedTransmitter};
 pub use transmitter::Transmitter;
 use transmitter::{sibling, transmitter_key};
 
@@ -268,6 +271,9 @@ pub struct TrackerStats {
     pub expired: u64,
     /// Aircraft and transmitters evicted by the caps (module docs).
     pub evicted: u64,
+    /// Messages from a transmitter with several UAS IDs that could not be
+    /// attributed to one of them (module `identities`), filed nowhere.
+    pub unattributed: u64,
 }
 
 /// Sets of the transmitter cache (a power of two), of two lines each.
@@ -323,6 +329,10 @@ pub struct Tracker {
     aircraft: Vec<Aircraft>,
     transmitters: BTreeMap<u64, AircraftId>,
     uas_ids: BTreeMap<UasKey, AircraftId>,
+    /// Which aircraft each (transmitter, UAS ID) is (module `identities`).
+    identities: BTreeMap<(u64, UasKey), AircraftId>,
+    /// The transmitters that announced several UAS IDs.
+    speakers: BTreeMap<u64, Speaker>,
     next_id: u64,
     /// Where recently heard transmitters are (two-way set-associative by
     /// key, the last one filled first), so a frame from a known transmitter needs
@@ -339,6 +349,8 @@ impl Default for Tracker {
             aircraft: Vec::new(),
             transmitters: BTreeMap::new(),
             uas_ids: BTreeMap::new(),
+            identities: BTreeMap::new(),
+            speakers: BTreeMap::new(),
             next_id: 0,
             cache: [[CacheLine::EMPTY; 2]; CACHE_SETS],
             stats: TrackerStats::default(),
@@ -424,7 +436,9 @@ impl Tracker {
                 return FrameOutcome::Ignored(Ignored::BadPayload);
             }
         };
-        let (index, tx) = self.transmitter(frame.transport, frame.address, time);
+        let current = self.transmitter(frame.transport, frame.address, time);
+        let (index, tx, unattributed) = self.attribute(all, frame.transport, frame.address, time, current);
+        let mut dropped = 0u64;
         let window = self.config.duplicate_window_s;
         let (mut messages, mut duplicates, mut undecodable) = (0u8, 0u8, 0u8);
         // Bit i: message i announced a UAS ID new to this aircraft (a rare
@@ -451,6 +465,10 @@ impl Tracker {
             let Some(stream) = transmitter.streams.get_mut(slot) else {
                 continue;
             };
+            if unattributed & (1 << slot) != 0 && !stream.is_duplicate(time, frame.counter, bytes, window) {
+                dropped += 1;
+                continue;
+            }
             if !stream.push(time, frame.counter, bytes, window) {
                 duplicates += 1;
                 continue;
@@ -477,6 +495,9 @@ impl Tracker {
         self.stats.messages += u64::from(messages);
         self.stats.duplicates += u64::from(duplicates);
         self.stats.undecodable += u64::from(undecodable);
+        if dropped > 0 {
+            self.count_unattributed(frame.transport, frame.address, dropped);
+        }
         let id = if new_keys != 0 { self.claim_new_keys(all, new_keys, id) } else { id };
         FrameOutcome::Tracked { aircraft: id, messages, duplicates, undecodable }
     }
@@ -569,13 +590,34 @@ impl Tracker {
             }
         };
         let (survivor, absorbed) = if owner < id { (owner, id) } else { (id, owner) };
+        // Two identities of one transmitter are two aircraft (module
+        // `identities`): a UAS ID of another type they share does not make
+        // them one.
+        let shares_transmitter = match (self.get(survivor), self.get(absorbed)) {
+            (Some(a), Some(b)) => a
+                .transmitters
+                .iter()
+                .any(|t| b.transmitters.iter().any(|u| u.transport == t.transport && u.address == t.address)),
+            _ => false,
+        };
+        if shares_transmitter {
+            return id;
+        }
         let Some(gone) = self.index_of(absorbed).map(|index| self.aircraft.remove(index)) else {
             return id;
         };
         // The removal moved the aircraft behind it.
         self.cache = [[CacheLine::EMPTY; 2]; CACHE_SETS];
         for transmitter in &gone.transmitters {
-            self.transmitters.insert(transmitter_key(transmitter.transport, transmitter.address), survivor);
+            let key = transmitter_key(transmitter.transport, transmitter.address);
+            if self.transmitters.get(&key).is_none_or(|current| *current == absorbed) {
+                self.transmitters.insert(key, survivor);
+            }
+        }
+        for owner in self.identities.values_mut() {
+            if *owner == absorbed {
+                *owner = survivor;
+            }
         }
         for owner in self.uas_ids.values_mut() {
             if *owner == absorbed {

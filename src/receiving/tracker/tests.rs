@@ -364,12 +364,89 @@ fn history_identity_and_counters() {
     let bytes = location(101, 101).encode();
     tracker.receive_frame(41.0, &frame(Transport::BleLegacy, BLE_A, 3, &bytes));
     assert_eq!(tracker.aircraft().next().unwrap().transmitters()[0].counter_anomalies(), (1, 1));
-    // Three serial numbers in turn from one transmitter: two changes.
+    // Three serial numbers in turn from one transmitter: three aircraft
+    // (the first keeps the Locations heard before), each knowing that its
+    // transmitter announced three.
     for (i, serial) in [&b"SN-A"[..], b"SN-B", b"SN-C", b"SN-C"].iter().enumerate() {
         let bytes = basic_id(serial).encode();
         tracker.receive_frame(50.0 + i as f64, &frame(Transport::BleLegacy, BLE_A, i as u8, &bytes));
     }
-    assert_eq!(tracker.aircraft().next().unwrap().identity_changes(), 2);
+    assert_eq!(tracker.len(), 3);
+    for aircraft in tracker.aircraft() {
+        assert_eq!(aircraft.identity_changes(), 0);
+        assert_eq!(aircraft.transmitters()[0].identities(), 3);
+        assert_eq!(aircraft.basic_ids().count(), 1);
+    }
+    assert_eq!(tracker.aircraft().next().unwrap().history().count(), HISTORY);
+}
+
+/// Locations of a shared BLE legacy transmitter go to the identity whose
+/// Basic ID came just before; a second Location after one Basic ID, or one
+/// long after it, is counted as unattributed.
+#[test]
+fn several_identities_behind_one_transmitter() {
+    let mut tracker = Tracker::new();
+    let (a, b) = (basic_id(b"SN-A").encode(), basic_id(b"SN-B").encode());
+    for tick in 0..10u16 {
+        let t = f64::from(tick);
+        let c = tick as u8;
+        tracker.receive_frame(t, &frame(Transport::BleLegacy, BLE_A, c, &a));
+        tracker.receive_frame(t + 0.01, &frame(Transport::BleLegacy, BLE_A, c, &location(tick, 1000).encode()));
+        tracker.receive_frame(t + 0.02, &frame(Transport::BleLegacy, BLE_A, c, &b));
+        tracker.receive_frame(t + 0.03, &frame(Transport::BleLegacy, BLE_A, c, &location(tick, -1000).encode()));
+    }
+    assert_eq!(tracker.len(), 2);
+    let [first, second]: [&Aircraft; 2] = tracker.aircraft().collect::<Vec<_>>().try_into().unwrap();
+    assert!(first.history().all(|f| f.location.latitude().raw() == 1000), "A's fixes only");
+    assert!(second.history().all(|f| f.location.latitude().raw() == -1000), "B's fixes only");
+    assert_eq!((first.history().count(), second.history().count()), (10, 10));
+    assert_eq!(tracker.stats().unattributed, 0);
+    // A second Location right after B's: it could be either's.
+    tracker.receive_frame(10.5, &frame(Transport::BleLegacy, BLE_A, 99, &location(105, 0).encode()));
+    // One long after any Basic ID.
+    tracker.receive_frame(20.0, &frame(Transport::BleLegacy, BLE_A, 100, &location(200, 0).encode()));
+    assert_eq!(tracker.stats().unattributed, 2);
+    let shared: Vec<SharedTransmitter> = tracker.shared_transmitters().collect();
+    assert_eq!(shared.len(), 1);
+    assert_eq!((shared[0].announced, shared[0].unattributed, shared[0].aircraft.len()), (2, 2, 2));
+    assert!(tracker.aircraft().all(|a| a.history().all(|f| f.location.latitude().raw() != 0)));
+}
+
+/// A pack belongs to the identity of the Basic ID inside it, whatever came before.
+#[test]
+fn a_pack_belongs_to_its_basic_id() {
+    let mut tracker = Tracker::new();
+    for tick in 0..6u16 {
+        for (serial, lat) in [(&b"SN-A"[..], 1000), (b"SN-B", -1000), (b"SN-C", 5)] {
+            let mut payload = alloc::vec![0xF2, 25, 2];
+            payload.extend_from_slice(&location(tick, lat).encode());
+            payload.extend_from_slice(&basic_id(serial).encode());
+            tracker.receive_frame(f64::from(tick), &frame(Transport::WifiBeacon, WIFI_A, tick as u8, &payload));
+        }
+    }
+    assert_eq!(tracker.len(), 3);
+    for (aircraft, lat) in tracker.aircraft().zip([1000, -1000, 5]) {
+        assert_eq!(aircraft.history().count(), 6);
+        assert!(aircraft.history().all(|f| f.location.latitude().raw() == lat));
+    }
+}
+
+/// One radio announcing many UAS IDs keeps at most the cap of them and
+/// evicts no other aircraft.
+#[test]
+fn identities_per_transmitter_are_capped() {
+    let mut tracker = Tracker::with_config(TrackerConfig { max_aircraft: 40, ..TrackerConfig::default() });
+    tracker.receive_frame(0.0, &frame(Transport::BleLegacy, [7; 6], 0, &basic_id(b"HONEST").encode()));
+    for i in 0..200u32 {
+        let serial = alloc::format!("FAKE{i:04}");
+        let bytes = basic_id(serial.as_bytes()).encode();
+        tracker.receive_frame(1.0 + f64::from(i) * 0.01, &frame(Transport::BleLegacy, BLE_A, i as u8, &bytes));
+    }
+    assert_eq!(tracker.len(), 1 + MAX_IDENTITIES_PER_TRANSMITTER);
+    assert!(tracker.by_transmitter(Transport::BleLegacy, [7; 6]).is_some(), "the honest aircraft stays");
+    let shared: Vec<SharedTransmitter> = tracker.shared_transmitters().collect();
+    assert_eq!(shared[0].announced, 200);
+    assert_eq!(shared[0].aircraft.len(), MAX_IDENTITIES_PER_TRANSMITTER);
 }
 
 #[test]

@@ -22,6 +22,9 @@ pub(super) struct Stream {
     /// Receptions whose counter is behind the previous one (u8 step ≥ 128)
     /// within [`BACKSTEP_WINDOW_S`].
     counter_backsteps: u32,
+    /// Receptions in a row (duplicates not counted) with the latest counter, and when the run began.
+    still_count: u64,
+    still_start: f64,
 }
 
 impl Stream {
@@ -35,7 +38,17 @@ impl Stream {
         duplicates: 0,
         counter_stuck: 0,
         counter_backsteps: 0,
+        still_count: 0,
+        still_start: 0.0,
     };
+
+    /// Whether a reception would be a duplicate of the previous one.
+    pub(super) fn is_duplicate(&self, time: f64, counter: u8, bytes: &[u8; MESSAGE_SIZE], window: f64) -> bool {
+        self.receptions > 0
+            && counter == self.last_counter
+            && (time - self.last_time).abs() <= window
+            && *bytes == self.last_bytes
+    }
 
     /// Files one reception; false when it is a duplicate.
     pub(super) fn push(&mut self, time: f64, counter: u8, bytes: &[u8; MESSAGE_SIZE], window: f64) -> bool {
@@ -46,6 +59,12 @@ impl Stream {
         {
             self.duplicates += 1;
             return false;
+        }
+        if self.receptions > 0 && counter == self.last_counter {
+            self.still_count += 1;
+        } else {
+            self.still_count = 1;
+            self.still_start = time;
         }
         if self.receptions > 0 {
             let step = counter.wrapping_sub(self.last_counter);
@@ -133,6 +152,8 @@ pub struct Transmitter {
     pub(super) first_seen: f64,
     pub(super) last_seen: f64,
     pub(super) streams: Box<[Stream; SLOTS]>,
+    /// UAS IDs this `(transport, address)` announced (0 or 1: one aircraft).
+    pub(super) identities: u32,
 }
 
 impl Transmitter {
@@ -143,6 +164,7 @@ impl Transmitter {
             first_seen: time,
             last_seen: time,
             streams: Box::new([const { Stream::EMPTY }; SLOTS]),
+            identities: 0,
         }
     }
 
@@ -154,6 +176,13 @@ impl Transmitter {
     /// The address, display order.
     pub fn address(&self) -> [u8; 6] {
         self.address
+    }
+
+    /// How many UAS IDs this transmitter announced, when more than one: it
+    /// then stands behind that many aircraft (module `identities`); 0 or 1
+    /// otherwise.
+    pub fn identities(&self) -> u32 {
+        self.identities
     }
 
     /// First and last receive time, seconds.
@@ -184,6 +213,13 @@ impl Transmitter {
         self.streams.iter().fold((0u32, 0u32), |(stuck, back), s| {
             (stuck.saturating_add(s.counter_stuck), back.saturating_add(s.counter_backsteps))
         })
+    }
+
+    /// The Location receptions in a row that kept the latest counter:
+    /// `(receptions, seconds from the first to the latest)`; `None` before any.
+    pub fn frozen_location(&self) -> Option<(u64, f64)> {
+        let s = self.streams.get(slot_of_type(MessageType::Location))?;
+        (s.still_count > 0).then_some((s.still_count, s.last_time - s.still_start))
     }
 
     /// Whether the counter of `slot` is one per message type (module docs).
