@@ -88,6 +88,9 @@ pub enum Check {
     SignatureInvalid,
     /// A DRIP signature that verifies (severity note: the verdict says what it covers).
     SignatureValid,
+    /// A DRIP signature that does not verify over pages that may belong to
+    /// two messages (a lost page 0, an injected page): a reception fault, a note.
+    SignatureOverMixedPages,
 }
 
 impl Check {
@@ -113,6 +116,7 @@ impl Check {
             Check::AirframeAboveDeclaredBound => "airframe_above_declared_bound",
             Check::SignatureInvalid => "signature_invalid",
             Check::SignatureValid => "signature_valid",
+            Check::SignatureOverMixedPages => "signature_over_mixed_pages",
         }
     }
 }
@@ -350,6 +354,18 @@ impl Trust {
                     address: None,
                 });
                 covers_claims
+            }
+            Some(drip::AuthCheck::MixedPages { time }) => {
+                findings.push(Finding {
+                    check: Check::SignatureOverMixedPages,
+                    severity: Severity::Note,
+                    value: 0.0,
+                    limit: 1.0,
+                    count: 1,
+                    time,
+                    address: None,
+                });
+                false
             }
             Some(drip::AuthCheck::Invalid { time }) => {
                 findings.push(Finding {

@@ -25,8 +25,10 @@ pub const START_UNIX_S: f64 = 1_800_000_000.0;
 
 /// The corpus's signing key (seed) and DET; `trusted_keys.txt` trusts it.
 pub const SIGNING_SEED: [u8; 32] = *b"ridx spoof corpus test key seed.";
-pub const DET: [u8; 16] =
-    [0x20, 0x01, 0x00, 0x3f, 0xfe, 0x00, 0x00, 0x05, 0x52, 0x49, 0x44, 0x58, 0x00, 0x00, 0x00, 0x01];
+/// The DET is the ORCHID hash of the key's HI (RFC 9374) under RAA 16376, HDA 1025.
+pub fn det() -> [u8; 16] {
+    drip::det::det_of(16376, 1025, drip::SigningKey::from_bytes(&SIGNING_SEED).verifying_key().as_bytes())
+}
 
 /// A CTA-2063-A serial number: manufacturer `RDXA`, length `B` (11), `SN0000000NN`.
 pub fn serial(n: u8) -> Vec<u8> {
@@ -150,7 +152,7 @@ pub fn extension(location: &Location, id: &BasicId, claims: &Claims) -> Message 
 pub fn drip_pages(messages: &[[u8; 25]], t: f64, forge: bool) -> Vec<Message> {
     let key = drip::SigningKey::from_bytes(&SIGNING_SEED);
     let since_2019 = (START_UNIX_S + t - drip::EPOCH_2019_UNIX_S) as u32;
-    let mut data = drip::sign_wrapper(&key, since_2019 - 60, since_2019 + 600, messages, &DET);
+    let mut data = drip::sign_wrapper(&key, since_2019 - 60, since_2019 + 600, messages, &det());
     if forge && let Some(last) = data.last_mut() {
         *last ^= 0x01;
     }
@@ -461,7 +463,7 @@ pub fn manifest(cases: &[Case]) -> String {
 pub fn trusted_keys() -> String {
     let key = drip::SigningKey::from_bytes(&SIGNING_SEED).verifying_key();
     let hex = |b: &[u8]| b.iter().map(|x| format!("{x:02x}")).collect::<String>();
-    format!("# DET (RFC 9374 HHIT)          Ed25519 public key\n{} {}\n", hex(&DET), hex(key.as_bytes()))
+    format!("# DET (RFC 9374 HHIT)          Ed25519 public key\n{} {}\n", hex(&det()), hex(key.as_bytes()))
 }
 
 /// Every file of `tests/data/spoof/`, as (name, bytes).

@@ -1,0 +1,337 @@
+//! DRIP (RFC 9575, RFC 9374) against the RFC's own Appendix B example and
+//! messages of our own: every SAM type, the FEC page, the DET/HI binding,
+//! validity windows, both readings where the RFC's text and example
+//! disagree, every bit flip refused, and page assembly through the tracker.
+
+use proptest::prelude::*;
+use ridx::trust::drip::det;
+use ridx::trust::drip::fec;
+use ridx::trust::drip::link::{self, Link};
+use ridx::trust::drip::manifest::{self, CurrentHashCoverage, Manifest};
+use ridx::trust::drip::{
+    self, Clocks, DripError, Epoch, Frame, PublicKey, SigningKey, TrustedKeys, WindowFault, Wrapper, frame, window,
+};
+use std::collections::BTreeMap;
+
+/// The sections of `tests/data/drip/rfc9575_appendix_b.txt`.
+fn rfc() -> BTreeMap<String, Vec<Vec<u8>>> {
+    let text = include_str!("data/drip/rfc9575_appendix_b.txt");
+    let mut out: BTreeMap<String, Vec<Vec<u8>>> = BTreeMap::new();
+    let mut section = String::new();
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
+        if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            section = name.to_string();
+            continue;
+        }
+        let bytes = (0..line.len()).step_by(2).map(|i| u8::from_str_radix(&line[i..i + 2], 16).unwrap()).collect();
+        out.entry(section.clone()).or_default().push(bytes);
+    }
+    out
+}
+
+fn pages(name: &str) -> Vec<[u8; 25]> {
+    rfc()[name].iter().map(|p| p.as_slice().try_into().unwrap()).collect()
+}
+
+fn joined(name: &str) -> fec::Joined {
+    fec::join(&pages(name).into_iter().map(Some).collect::<Vec<_>>()).unwrap()
+}
+
+fn rfc_det() -> [u8; 16] {
+    rfc()["det"][0].as_slice().try_into().unwrap()
+}
+
+fn rfc_hi() -> [u8; 32] {
+    rfc()["hi"][0].as_slice().try_into().unwrap()
+}
+
+fn rfc_key() -> PublicKey {
+    PublicKey::from_bytes(&rfc_hi()).unwrap()
+}
+
+fn message(i: usize) -> [u8; 25] {
+    rfc()["messages"][i].as_slice().try_into().unwrap()
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+#[test]
+fn rfc_det_is_the_orchid_hash_of_its_hi() {
+    let (det, hi) = (rfc_det(), rfc_hi());
+    assert!(det::binds(&det, &hi));
+    assert_eq!(det::hierarchy(&det), (16376, 1));
+    assert_eq!(det::det_of(16376, 1, &hi), det);
+    let mut other = hi;
+    other[31] ^= 0x80;
+    assert!(!det::binds(&det, &other));
+    let mut wrong_suite = det;
+    wrong_suite[7] = 4;
+    assert!(!det::binds(&wrong_suite, &hi));
+    // The Basic ID of the example announces it as a DRIP Specific Session ID.
+    assert_eq!(&message(0)[2..4], &[drip::SESSION_ID_TYPE_DRIP, 0x20]);
+    assert_eq!(&message(0)[3..19], &det);
+}
+
+#[test]
+fn key_file_entries_must_bind_their_key() {
+    let line = format!("{} {}\n", hex(&rfc_det()), hex(&rfc_hi()));
+    let keys = TrustedKeys::parse(&line).unwrap();
+    assert_eq!(keys.get(&rfc_det()), Some(&rfc_key()));
+    let mut det = rfc_det();
+    det[15] ^= 1;
+    let refused = TrustedKeys::parse(&format!("# one key\n{} {}\n", hex(&det), hex(&rfc_hi())));
+    assert_eq!(
+        refused,
+        Err(DripError::KeyLine { line: 2, problem: "DET is not the ORCHID hash of the public key (RFC 9374 §3.5)" })
+    );
+}
+
+#[test]
+fn rfc_pages_join_and_any_one_lost_page_is_rebuilt() {
+    for (name, length) in [("link", 137), ("wrapper", 139), ("manifest", 177)] {
+        let whole = joined(name);
+        assert_eq!((whole.data.len(), whole.fec, whole.rebuilt, whole.auth_type), (length, true, None, 5), "{name}");
+        let sent = pages(name);
+        for lost in 0..sent.len() {
+            let mut received: Vec<Option<[u8; 25]>> = sent.iter().copied().map(Some).collect();
+            received[lost] = None;
+            let rebuilt = fec::join(&received).unwrap();
+            assert_eq!((rebuilt.data.as_slice(), rebuilt.rebuilt), (whole.data.as_slice(), Some(lost as u8)));
+        }
+        let mut two_lost: Vec<Option<[u8; 25]>> = sent.iter().copied().map(Some).collect();
+        (two_lost[1], two_lost[2]) = (None, None);
+        assert!(fec::join(&two_lost).is_err());
+        // Our pagination of the same data is the RFC's, octet for octet.
+        assert_eq!(fec::paginate(5, whole.timestamp, &whole.data, true).unwrap(), sent, "{name}");
+    }
+}
+
+#[test]
+fn rfc_wrapper_verifies() {
+    let data = joined("wrapper").data;
+    let wrapper = Wrapper::parse(&data).unwrap();
+    assert_eq!(wrapper.signed.det, rfc_det());
+    assert_eq!(wrapper.wrapped().copied().collect::<Vec<_>>(), vec![message(1), message(3)]);
+    assert!(wrapper.verify(&rfc_key()));
+}
+
+#[test]
+fn rfc_manifest_verifies_and_hashes_what_was_sent() {
+    let data = joined("manifest").data;
+    let manifest = Manifest::parse(&data).unwrap();
+    assert!(manifest.verify(&rfc_key()));
+    assert_eq!(manifest.signed.det, rfc_det());
+    for i in 0..8 {
+        assert!(manifest.contains(&manifest::message_hash(&message(i))), "message {i}");
+    }
+    // The example's readings: the Current Manifest Hash covers every hash
+    // after it (the Link's too), and the Link's hash is over its data
+    // without the SAM Type octet.
+    assert_eq!(manifest.current_hash_coverage(), Some(CurrentHashCoverage::AllHashes));
+    let link = joined("link").data;
+    assert!(manifest.contains(&manifest::link_hash(&link)));
+    // The text's reading of a paged message's hash (its pages concatenated)
+    // is not what the example's Manifest carries.
+    assert!(!manifest.contains(&manifest::paged_hash(&pages("link"))));
+}
+
+#[test]
+fn both_readings_of_the_manifest_hashes_verify_when_signed_so() {
+    let key = SigningKey::from_bytes(&[3; 32]);
+    let det = det::det_of(16376, 1, key.verifying_key().as_bytes());
+    let link_pages = pages("link");
+    let hashes = [manifest::paged_hash(&link_pages), manifest::message_hash(&message(1))];
+    for coverage in [CurrentHashCoverage::AllHashes, CurrentHashCoverage::WithoutLeadingLinkHash] {
+        let data = manifest::sign_manifest(&key, 10, 20, [9; 8], &hashes, coverage, &det);
+        let parsed = Manifest::parse(&data).unwrap();
+        assert!(parsed.verify(&key.verifying_key()));
+        assert_eq!(parsed.current_hash_coverage(), Some(coverage));
+        assert!(parsed.contains(&manifest::paged_hash(&link_pages)));
+    }
+}
+
+#[test]
+fn rfc_link_parses_and_a_link_of_our_own_verifies_against_its_parent() {
+    // The example sends its Link as SAM 0x04; its shape and binding make it a Link.
+    let data = joined("link").data;
+    assert_eq!(data[0], drip::SAM_DRIP_FRAME);
+    let link = Link::parse(&data).unwrap();
+    assert_eq!((link.sam, link.child_det, link.child_hi), (drip::SAM_DRIP_FRAME, rfc_det(), rfc_hi()));
+    assert!(link.child_binds());
+    assert_eq!(det::hierarchy(&link.parent_det), (16376, 1));
+    // Read as a Frame, its Frame Type would be the DET's first octet.
+    assert_eq!(Frame::parse(&data).unwrap().frame_type, 0x20);
+
+    let parent = SigningKey::from_bytes(&[0x11; 32]);
+    let parent_det = det::det_of(16376, 0, parent.verifying_key().as_bytes());
+    let child = SigningKey::from_bytes(&[0x22; 32]);
+    let child_hi = *child.verifying_key().as_bytes();
+    let child_det = det::det_of(16376, 1, &child_hi);
+    let ours = link::sign_link(&parent, 100, 100 + 86_400, &child_det, &child_hi, &parent_det);
+    let parsed = Link::parse(&ours).unwrap();
+    assert_eq!((parsed.sam, parsed.child_det, parsed.parent_det), (drip::SAM_DRIP_LINK, child_det, parent_det));
+    assert!(parsed.verify(&parent.verifying_key()));
+    assert!(!parsed.verify(&child.verifying_key()));
+    assert_eq!(parsed.child_key(), Some(child.verifying_key()));
+    // The text's SAM 0x01 and the example's 0x04: the same octets verify.
+    let mut as_frame = ours.clone();
+    as_frame[0] = drip::SAM_DRIP_FRAME;
+    assert!(Link::parse(&as_frame).unwrap().verify(&parent.verifying_key()));
+    // A Frame of the Link's length whose "child" does not bind is no Link.
+    let mut unbound = as_frame;
+    unbound[30] ^= 1;
+    assert!(Link::parse(&unbound).is_err());
+}
+
+#[test]
+fn frame_verifies_and_covers_nothing() {
+    let key = SigningKey::from_bytes(&[5; 32]);
+    let det = det::det_of(1, 2, key.verifying_key().as_bytes());
+    let data = frame::sign_frame(&key, 0, 100, 0xC0, b"experimental", &det);
+    let parsed = Frame::parse(&data).unwrap();
+    assert_eq!((parsed.frame_type, parsed.data), (0xC0, &b"experimental"[..]));
+    assert!(parsed.verify(&key.verifying_key()));
+    assert!(!parsed.verify(&SigningKey::from_bytes(&[6; 32]).verifying_key()));
+}
+
+#[test]
+fn extended_transport_wrapper_signs_its_pack() {
+    let key = SigningKey::from_bytes(&[8; 32]);
+    let det = det::det_of(7, 9, key.verifying_key().as_bytes());
+    let pack = [message(0), message(1), message(3)];
+    let data = drip::sign_extended_wrapper(&key, 0, 100, &pack, &det);
+    assert_eq!(data.len(), 89);
+    let wrapper = Wrapper::parse(&data).unwrap();
+    assert!(wrapper.is_extended());
+    // Any order in the pack, its Authentication pages left out.
+    let mut received = vec![message(3)];
+    received.extend(fec::paginate(5, 0, &data, false).unwrap());
+    received.extend([message(1), message(0)]);
+    assert!(wrapper.verify_over_pack(&key.verifying_key(), &received));
+    let mut moved = pack;
+    moved[1][6] ^= 1;
+    assert!(!wrapper.verify_over_pack(&key.verifying_key(), &moved));
+    assert!(!wrapper.verify(&key.verifying_key()), "it carries no messages of its own");
+}
+
+fn clocks(receive: Option<f64>, aircraft: Option<f64>, age: f64, page: u32) -> Clocks {
+    Clocks {
+        receive_since_2019: receive,
+        aircraft_since_2019: aircraft,
+        message_age_since_2019: age,
+        page_timestamp: page,
+    }
+}
+
+#[test]
+fn validity_window_is_bounded_and_never_skipped() {
+    let (vnb, vna) = (250_000_000, 250_000_120);
+    let fresh = clocks(None, None, 250_000_010.0, 250_000_010);
+    assert_eq!(window(vnb, vna, Epoch::Since2019, &fresh), Ok(()));
+    // A relative receive clock: the message ages on it; a recording replayed
+    // 10 minutes after it was first heard has expired.
+    let replayed = clocks(None, None, 250_000_010.0 + 600.0, 250_000_010);
+    assert_eq!(window(vnb, vna, Epoch::Since2019, &replayed), Err(WindowFault::Expired));
+    // The aircraft's own clock (its System timestamps) past VNA.
+    let aircraft_later = clocks(None, Some(250_001_000.0), 250_000_010.0, 250_000_010);
+    assert_eq!(window(vnb, vna, Epoch::Since2019, &aircraft_later), Err(WindowFault::Expired));
+    // An absolute receive clock wins.
+    let absolute = clocks(Some(249_000_000.0), None, 250_000_010.0, 250_000_010);
+    assert_eq!(window(vnb, vna, Epoch::Since2019, &absolute), Err(WindowFault::NotYetValid));
+    // The Authentication's own timestamp must lie in the window.
+    let stamp_outside = clocks(None, None, 250_000_010.0, 240_000_000);
+    assert_eq!(window(vnb, vna, Epoch::Since2019, &stamp_outside), Err(WindowFault::TimestampOutside));
+    // VNA − VNB is bounded.
+    assert_eq!(window(vnb, vnb + drip::MAX_VALIDITY_S, Epoch::Since2019, &fresh), Ok(()));
+    assert_eq!(window(vnb, vnb + drip::MAX_VALIDITY_S + 1, Epoch::Since2019, &fresh), Err(WindowFault::TooLong));
+    assert_eq!(window(vna, vnb, Epoch::Since2019, &fresh), Err(WindowFault::TooLong));
+}
+
+#[test]
+fn rfc_example_timestamps_in_both_readings() {
+    let data = joined("wrapper").data;
+    let w = Wrapper::parse(&data).unwrap().signed;
+    let page = joined("wrapper").timestamp;
+    // VNA − VNB is 365 days: beyond the bound in either reading.
+    assert_eq!(w.valid_not_after - w.valid_not_before, 365 * 86_400);
+    let at_page = clocks(None, None, f64::from(page), page);
+    assert_eq!(window(w.valid_not_before, w.valid_not_after, Epoch::Since2019, &at_page), Err(WindowFault::TooLong));
+    // Read from 1970 (the example), VNB is 2023-12-15T23:14:40Z and page 0's
+    // F3411 timestamp five hours before it (a time-zone offset): outside.
+    assert_eq!(Epoch::Unix.since_2019(w.valid_not_before) + drip::EPOCH_2019_UNIX_S, 1_702_682_080.0);
+    assert_eq!(Epoch::Unix.since_2019(w.valid_not_before) - f64::from(page), 5.0 * 3600.0);
+    // Read from 2019 (the text), the same VNB is in 2072.
+    assert!(Epoch::Since2019.since_2019(w.valid_not_before) > 53.0 * 365.0 * 86_400.0);
+    // A 2-minute window signed in each reading passes only in its own.
+    let since_2019 = 260_000_000u32;
+    let unix = since_2019 + drip::EPOCH_2019_UNIX_S as u32;
+    let now = clocks(None, None, f64::from(since_2019 + 5), since_2019 + 5);
+    assert_eq!(window(since_2019, since_2019 + 120, Epoch::Since2019, &now), Ok(()));
+    assert_eq!(window(unix, unix + 120, Epoch::Unix, &now), Ok(()));
+    assert!(window(unix, unix + 120, Epoch::Since2019, &now).is_err());
+}
+
+/// Every single-bit flip of the signed data, SAM Type octet included, is
+/// refused: the data no longer parses, no longer verifies, or (the SAM
+/// Type octet is unsigned) parses to the same signed content.
+#[test]
+fn every_bit_flip_of_the_rfc_messages_is_refused() {
+    let key = rfc_key();
+    for name in ["wrapper", "manifest"] {
+        let data = joined(name).data;
+        for bit in 0..data.len() * 8 {
+            let mut flipped = data.clone();
+            flipped[bit / 8] ^= 1 << (bit % 8);
+            let verifies = match flipped[0] {
+                drip::SAM_DRIP_WRAPPER => Wrapper::parse(&flipped).is_ok_and(|w| w.verify(&key)),
+                drip::SAM_DRIP_MANIFEST => Manifest::parse(&flipped).is_ok_and(|m| m.verify(&key)),
+                drip::SAM_DRIP_FRAME => Frame::parse(&flipped).is_ok_and(|f| f.verify(&key)),
+                _ => false,
+            };
+            assert!(!verifies, "{name}: bit {bit} flipped still verifies");
+        }
+    }
+    let parent = SigningKey::from_bytes(&[0x11; 32]);
+    let child = SigningKey::from_bytes(&[0x22; 32]);
+    let child_hi = *child.verifying_key().as_bytes();
+    let data = link::sign_link(&parent, 1, 2, &det::det_of(1, 1, &child_hi), &child_hi, &[0x20; 16]);
+    let original = Link::parse(&data).unwrap();
+    for bit in 0..data.len() * 8 {
+        let mut flipped = data.clone();
+        flipped[bit / 8] ^= 1 << (bit % 8);
+        if let Ok(link) = Link::parse(&flipped)
+            && link.verify(&parent.verifying_key())
+        {
+            assert_eq!((bit / 8, link.child_det, link.child_hi), (0, original.child_det, original.child_hi));
+        }
+    }
+}
+
+proptest! {
+    /// Any page of the RFC's messages flipped in any bit, any other page
+    /// lost or not: the pages do not join to data that verifies yet differs.
+    #[test]
+    fn flipped_pages_never_join_to_other_verifying_data(
+        which in 0usize..2, page in 0usize..9, bit in 0usize..200, lost in proptest::option::of(0usize..9)
+    ) {
+        let name = ["wrapper", "manifest"][which];
+        let sent = pages(name);
+        let original = joined(name).data;
+        let page = page % sent.len();
+        let mut received: Vec<Option<[u8; 25]>> = sent.iter().copied().map(Some).collect();
+        if let Some(p) = received[page].as_mut() {
+            p[bit / 8] ^= 1 << (bit % 8);
+        }
+        if let Some(lost) = lost.map(|l| l % sent.len()).filter(|&l| l != page) {
+            received[lost] = None;
+        }
+        if let Ok(j) = fec::join(&received) {
+            let key = rfc_key();
+            let verifies = Wrapper::parse(&j.data).is_ok_and(|w| w.verify(&key))
+                || Manifest::parse(&j.data).is_ok_and(|m| m.verify(&key));
+            prop_assert!(!verifies || j.data == original);
+        }
+    }
+}
