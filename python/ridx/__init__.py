@@ -73,7 +73,7 @@ except ImportError:  # numpy missing: decode_many says so when called
     MESSAGE_DTYPE = None
 
 
-def decode_many(messages: Any) -> Any:
+def decode_many(messages: Any, out: Any = None) -> Any:
     """Decodes n messages of 25 bytes into a numpy structured array of
     ``MESSAGE_DTYPE``, one record per message, with no Python object per
     message and the GIL released while it runs.
@@ -85,10 +85,16 @@ def decode_many(messages: Any) -> Any:
     ``decoded`` (False for a row of another type or that did not decode).
     Enum columns hold the wire codes.
 
+    ``out``: an earlier result of the same length to write into instead of a
+    new array (a receiver's loop reuses one; a new array's memory is mapped
+    page by page as it is first written, which costs more than the decoding).
+
     >>> import numpy as np, ridx
     >>> rows = ridx.decode_many(np.zeros((2, 25), dtype=np.uint8))  # two Basic IDs of zeros
     >>> rows["message_type"].tolist(), rows["decoded"].tolist()
     ([0, 0], [True, True])
+    >>> ridx.decode_many(np.zeros((2, 25), dtype=np.uint8), out=rows) is rows
+    True
     """
     import numpy as np
 
@@ -99,7 +105,13 @@ def decode_many(messages: Any) -> Any:
         if array.ndim != 2 or array.shape[1] != 25:
             raise ValueError(f"expected an array of shape (n, 25), got {array.shape}")
         data = array.tobytes()
-    return np.frombuffer(_ridx._decode_many(data), dtype=MESSAGE_DTYPE)
+    if out is None:
+        return np.frombuffer(_ridx._decode_many(data), dtype=MESSAGE_DTYPE)
+    buffer = getattr(getattr(out, "base", None), "obj", None)
+    if not isinstance(buffer, bytearray) or getattr(out, "dtype", None) != MESSAGE_DTYPE:
+        raise ValueError("out must be an array decode_many returned (its records, whole)")
+    _ridx._decode_many_into(data, buffer)
+    return out
 
 
 def to_pandas(rows: Any) -> Any:

@@ -10,7 +10,7 @@
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyByteArray, PyBytes};
+use pyo3::types::{PyByteArray, PyBytes, PyMemoryView};
 use ridx::{BasicId, LocationValues, MESSAGE_SIZE};
 
 /// Byte offsets of a record's fields (little-endian, as numpy's `<f8`, `<f4`).
@@ -71,6 +71,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("_RECORD_FIELDS", RECORD_FIELDS.to_vec())?;
     m.add("_RECORD_SIZE", field::SIZE)?;
     m.add_function(wrap_pyfunction!(_decode_many, m)?)?;
+    m.add_function(wrap_pyfunction!(_decode_many_into, m)?)?;
     Ok(())
 }
 
@@ -79,14 +80,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 #[pyfunction]
 fn _decode_many<'py>(py: Python<'py>, data: &Bound<'py, PyBytes>) -> PyResult<Bound<'py, PyByteArray>> {
     let input = data.as_bytes();
-    if !input.len().is_multiple_of(MESSAGE_SIZE) {
-        return Err(PyValueError::new_err(format!(
-            "{} bytes is not a whole number of {MESSAGE_SIZE}-byte messages",
-            input.len()
-        )));
-    }
-    let n = input.len() / MESSAGE_SIZE;
-    let size = n.checked_mul(field::SIZE).ok_or_else(|| PyValueError::new_err("too many messages"))?;
+    let size = records_size(input)?;
     let out = PyByteArray::new_with(py, size, |_| Ok(()))?;
     // SAFETY: `out` was created just above and no Python code has seen it:
     // nothing else can read, write or resize it until it is returned, so
@@ -98,6 +92,46 @@ fn _decode_many<'py>(py: Python<'py>, data: &Bound<'py, PyBytes>) -> PyResult<Bo
     Ok(out)
 }
 
+/// The records of the messages in `data` written into `out`, a bytearray of
+/// exactly n × `_RECORD_SIZE` bytes (an earlier result, reused: its pages
+/// are already mapped, where a new one's are faulted in as they are written).
+#[pyfunction]
+fn _decode_many_into(py: Python<'_>, data: &Bound<'_, PyBytes>, out: &Bound<'_, PyByteArray>) -> PyResult<()> {
+    let input = data.as_bytes();
+    let size = records_size(input)?;
+    if out.len() != size {
+        return Err(PyValueError::new_err(format!(
+            "out holds {} bytes; {} messages need {size}",
+            out.len(),
+            input.len() / MESSAGE_SIZE
+        )));
+    }
+    // An export of `out` for as long as it is written: a bytearray with an
+    // export refuses to be resized (BufferError), so its buffer stays where
+    // it is while the GIL is released.
+    let pin = PyMemoryView::from(out.as_any())?;
+    // SAFETY: the buffer cannot move or shrink while `pin` lives (above),
+    // and `size` is its length. Rust code holds no other reference to it. A
+    // Python thread writing into the same array meanwhile races with this
+    // loop, as it would with any numpy function given `out=`; the bytes are
+    // then unspecified, nothing else.
+    let records: &mut [u8] = unsafe { out.as_bytes_mut() };
+    py.allow_threads(|| fill(input, records));
+    drop(pin);
+    Ok(())
+}
+
+/// n × `field::SIZE` for the n messages of `input`.
+fn records_size(input: &[u8]) -> PyResult<usize> {
+    if !input.len().is_multiple_of(MESSAGE_SIZE) {
+        return Err(PyValueError::new_err(format!(
+            "{} bytes is not a whole number of {MESSAGE_SIZE}-byte messages",
+            input.len()
+        )));
+    }
+    (input.len() / MESSAGE_SIZE).checked_mul(field::SIZE).ok_or_else(|| PyValueError::new_err("too many messages"))
+}
+
 fn put_f32(record: &mut [u8], at: usize, value: Option<f32>) {
     record[at..at + 4].copy_from_slice(&value.unwrap_or(f32::NAN).to_le_bytes());
 }
@@ -107,7 +141,6 @@ fn fill(input: &[u8], records: &mut [u8]) {
     let mut values = LocationValues::default();
     for (message, record) in input.chunks_exact(MESSAGE_SIZE).zip(records.chunks_exact_mut(field::SIZE)) {
         let Ok(bytes) = <&[u8; MESSAGE_SIZE]>::try_from(message) else { continue };
-        record.fill(0);
         record[field::MESSAGE_TYPE] = bytes[0] >> 4;
         record[field::PROTOCOL_VERSION] = bytes[0] & 0x0F;
         let basic_id = if bytes[0] >> 4 == 0 { BasicId::decode(bytes).ok() } else { None };
@@ -131,15 +164,21 @@ fn fill(input: &[u8], records: &mut [u8]) {
                 record[field::BARO_ACCURACY] = v.baro_accuracy.code();
                 record[field::SPEED_ACCURACY] = v.speed_accuracy.code();
                 record[field::TS_ACCURACY] = v.ts_accuracy.code();
+                record[field::UA_TYPE..].fill(0);
             }
             (_, Some(basic_id)) => {
                 no_location(record);
+                record[field::STATUS..field::TS_ACCURACY + 1].fill(0);
                 record[field::DECODED] = 1;
                 record[field::UA_TYPE] = basic_id.ua_type().code();
                 record[field::ID_TYPE] = basic_id.id_type().code();
                 record[field::UAS_ID].copy_from_slice(&basic_id.uas_id().0);
+                record[field::UAS_ID.end..].fill(0);
             }
-            _ => no_location(record),
+            _ => {
+                no_location(record);
+                record[field::DECODED..].fill(0);
+            }
         }
     }
 }

@@ -4,6 +4,8 @@
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyByteArray, PyBytes, PyString};
+use ridx::json::{ErrorJson, MessageJson, MessagePackJson};
+use ridx::{MessagePack, PackMode, Payload};
 use serde_json::Value;
 
 use crate::errors::{self, Kind};
@@ -62,9 +64,31 @@ fn line_result(py: Python<'_>, line: &str, kind: Kind) -> PyResult<PyObject> {
 #[pyfunction]
 #[pyo3(signature = (data, *, strict = false))]
 fn decode(py: Python<'_>, data: &Bound<'_, PyAny>, strict: bool) -> PyResult<PyObject> {
-    let hex = hex_of(data)?;
-    let (line, _) = ridx_cli::decode_line(&hex, strict);
-    line_result(py, &line, Kind::Decode)
+    if let Ok(text) = data.downcast::<PyString>() {
+        // Hex text as the CLI reads it (separators, `0x`, the column at fault).
+        let (line, _) = ridx_cli::decode_line(&text.to_cow()?, strict);
+        return line_result(py, &line, Kind::Decode);
+    }
+    // Bytes: what `ridx_cli::decode_line` does after its hex. The views go
+    // through JSON text as the CLI's do: serde_json writes a binary32 field
+    // as its shortest binary32 decimal (0.1), a Value would hold it widened
+    // to binary64 (0.10000000149011612).
+    let bytes = bytes_of(data)?;
+    let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
+    let decoded = match bytes.first() {
+        Some(b) if b >> 4 == 0xF => MessagePack::decode(&bytes, mode).map(Payload::Pack),
+        _ => ridx::decode(&bytes),
+    };
+    let value = match decoded {
+        Ok(Payload::Message(m)) => serde_json::to_string(&MessageJson::from(&m)),
+        Ok(Payload::Pack(p)) => serde_json::to_string(&MessagePackJson::from(&p)),
+        Err(e) => {
+            let error = serde_json::to_value(ErrorJson::from(&e)).unwrap_or(Value::Null);
+            return Err(errors::from_error_object(py, Kind::Decode, &error));
+        }
+    }
+    .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    json::text_to_python(py, &value)
 }
 
 /// The bytes of the JSON value `value` as `ridx encode` builds them.

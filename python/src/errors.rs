@@ -9,21 +9,21 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use serde_json::Value;
 
-create_exception!(_ridx, Error, PyValueError, "Every error ridx raises for bad input.");
+create_exception!(ridx, Error, PyValueError, "Every error ridx raises for bad input.");
 create_exception!(
-    _ridx,
+    ridx,
     DecodeError,
     Error,
     "Bytes that are not a valid message or pack; `field`, `value`, `min`, `max` say what and where."
 );
 create_exception!(
-    _ridx,
+    ridx,
     EncodeError,
     Error,
     "A message that cannot be encoded; `field`, `value`, `min`, `max` say which value and its range."
 );
-create_exception!(_ridx, CaptureError, Error, "A capture that cannot be read (on, or at all).");
-create_exception!(_ridx, EvaluationError, Error, "Inputs the uNMAC evaluator or the study refuse.");
+create_exception!(ridx, CaptureError, Error, "A capture that cannot be read (on, or at all).");
+create_exception!(ridx, EvaluationError, Error, "Inputs the uNMAC evaluator or the study refuse.");
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
