@@ -487,11 +487,19 @@ pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
         Some(false) => "false",
         None => "null",
     };
+    // Wi-Fi beacon mode: which management frame carried the vendor IE.
+    let subtype = match packet.outcome {
+        ridx::capture::Outcome::RemoteId(ridx::capture::RemoteIdInfo { wifi_subtype: Some(subtype), .. }) => {
+            std::format!(r#","subtype":"{subtype}""#)
+        }
+        _ => String::new(),
+    };
     Some(std::format!(
-        r#"{{"frame":{},"time":{},"transport":"{}","address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
+        r#"{{"frame":{},"time":{},"transport":"{}"{},"address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
         packet.frame,
         json_number(packet.time),
         frame.transport,
+        subtype,
         address_text(&frame.address),
         frame.counter,
         crc_ok,

@@ -165,6 +165,8 @@ struct Expect {
     counter: u8,
     crc_ok: Option<bool>,
     hex: String,
+    /// Wi-Fi beacon mode: the management frame (`beacon`, `probe_response`, …).
+    subtype: Option<&'static str>,
 }
 
 struct Packet {
@@ -181,7 +183,8 @@ fn expect(
     crc_ok: Option<bool>,
     payload: &[u8],
 ) -> Option<Expect> {
-    Some(Expect { transport, address: address_text(address), counter, crc_ok, hex: hex(payload) })
+    let subtype = (transport == "wifi_beacon").then_some("beacon");
+    Some(Expect { transport, address: address_text(address), counter, crc_ok, hex: hex(payload), subtype })
 }
 
 /// Every transport, PHY and link type, some with a bad CRC / FCS, with
@@ -306,6 +309,17 @@ fn synthetic_packets() -> Vec<Packet> {
         data: bad,
         expect: expect("wifi_beacon", mac, 60, Some(false), &pack),
     });
+    // A probe response carrying the beacon's vendor IE (FC 0x50, DA the prober).
+    let pack = pack_of(&[0, 1]);
+    let mut probe_response = beacon(mac, 61, &pack);
+    probe_response[0] = 0x50;
+    probe_response[4..10].copy_from_slice(&[0x02, 0x11, 0x22, 0x33, 0x44, 0x55]);
+    packets.push(Packet {
+        link_type: LINKTYPE_RADIOTAP,
+        data: radiotap(&probe_response, true),
+        expect: expect("wifi_beacon", mac, 61, Some(true), &pack)
+            .map(|e| Expect { subtype: Some("probe_response"), ..e }),
+    });
     // A link type the reader does not know.
     packets.push(Packet { link_type: LINKTYPE_ETHERNET, data: vec![0xFF; 60], expect: None });
     packets
@@ -321,7 +335,12 @@ fn check_output(lines: &[Value], packets: &[&Packet], times: &[Option<f64>], wha
         let context = format!("{what} frame {frame}");
         let keys: Vec<&str> = line.as_object().unwrap().keys().map(String::as_str).collect();
         // The documented order (serde_json's preserve_order keeps it in `Value`).
-        assert_eq!(keys, ["frame", "time", "transport", "address", "counter", "crc_ok", "hex", "message"], "{context}");
+        let mut documented = vec!["frame", "time", "transport", "address", "counter", "crc_ok", "hex", "message"];
+        if let Some(subtype) = e.subtype {
+            documented.insert(3, "subtype");
+            assert_eq!(line["subtype"], subtype, "{context}");
+        }
+        assert_eq!(keys, documented, "{context}");
         assert_eq!(line["frame"], *frame, "{context}");
         assert_eq!(line["transport"], e.transport, "{context}");
         assert_eq!(line["address"], e.address, "{context}");

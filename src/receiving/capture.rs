@@ -74,6 +74,7 @@ use pcap_file::{Endianness, PcapError, TsResolution};
 
 use crate::transport::sniffer::{self, LinkType};
 use crate::transport::{BlePhy, RemoteIdFrame, Transport, TransportError};
+use crate::transport::{radiotap, wifi};
 
 /// The largest packet accepted, in bytes (64 KiB).
 pub const MAX_PACKET_SIZE: usize = 64 * 1024;
@@ -181,6 +182,9 @@ pub struct RemoteIdInfo {
     pub phy: Option<BlePhy>,
     /// Whether the CRC / FCS passed; None when the frame had none.
     pub crc_ok: Option<bool>,
+    /// Wi-Fi: the management frame the vendor IE came in (beacon, probe
+    /// response, …); None for BLE and NAN.
+    pub wifi_subtype: Option<wifi::ManagementSubtype>,
     payload_start: usize,
     payload_len: usize,
 }
@@ -261,12 +265,24 @@ fn classify(link_type: u32, data: &[u8]) -> Outcome {
                 counter: frame.counter,
                 phy: frame.phy,
                 crc_ok: frame.crc_ok,
+                wifi_subtype: (frame.transport == Transport::WifiBeacon)
+                    .then(|| ieee80211_subtype(link, data))
+                    .flatten(),
                 payload_start,
                 payload_len: frame.payload.len(),
             })
         }
         Ok(None) => Outcome::NoRemoteId,
         Err(e) => Outcome::Malformed(e),
+    }
+}
+
+/// The management subtype of an 802.11 packet, behind its radiotap header if any.
+fn ieee80211_subtype(link: LinkType, data: &[u8]) -> Option<wifi::ManagementSubtype> {
+    match link {
+        LinkType::Ieee80211 => wifi::management_subtype(data),
+        LinkType::Ieee80211Radiotap => wifi::management_subtype(radiotap::parse(data).ok()?.1),
+        _ => None,
     }
 }
 

@@ -25,6 +25,14 @@
 //! | 34 | 2 | capability (C writes 0x0420) |
 //! | 36 | … | IEs `id len body` |
 //!
+//! Probe responses have the beacon's body (Timestamp, Beacon Interval,
+//! Capability, elements: 802.11-2020 9.3.3.11), and Remote ID modules answer
+//! active scans with the same vendor IE they beacon. The vendor IE is read from
+//! every management frame whose body is fixed fields then elements
+//! ([`ManagementSubtype`]: beacon, probe response and request, (re)association
+//! request and response); the transport is still [`Transport::WifiBeacon`]
+//! (F3411's Wi-Fi Beacon mode), and [`management_subtype`] tells which frame it was.
+//!
 //! Remote ID vendor IE: `DD len FA 0B BC 0D counter pack` (OUI FA:0B:BC = ASD-STAN,
 //! type 0x0D = ODID; OUI 90:3A:E6 with type 0x0D is accepted too, as the
 //! dissector does). A beacon whose vendor IE is `DD len 50 6F 9A 13` (Wi-Fi
@@ -196,7 +204,8 @@ pub struct NanSyncBeacon {
 pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
     let mut reader = Reader::new(frame);
     let [fc_type, fc_flags] = reader.array::<2>("802.11 frame control")?;
-    if fc_type != FC_BEACON && fc_type != FC_ACTION {
+    let subtype = ManagementSubtype::from_frame_control(fc_type);
+    if subtype.is_none() && fc_type != FC_ACTION {
         return Ok(WifiFrame::Other);
     }
     // A protected body cannot be read.
@@ -211,11 +220,107 @@ pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
     })?;
     let address_2 = address_at(header, field::ADDRESS_2)?;
     let address_3 = address_at(header, field::ADDRESS_3)?;
-    if fc_type == FC_BEACON {
-        parse_beacon_body(body, address_2, address_3)
-    } else {
-        parse_action_body(body, address_2)
+    match subtype {
+        Some(subtype) => parse_element_body(subtype, body, address_2, address_3),
+        None => parse_action_body(body, address_2),
     }
+}
+
+/// The management frame subtypes whose body is fixed fields followed by
+/// elements (IEEE 802.11-2020 9.3.3), which is where a Remote ID vendor IE
+/// can sit. Remote ID modules put the beacon's vendor IE in their probe
+/// responses too (F3411 Wi-Fi Beacon mode answers active scans).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ManagementSubtype {
+    /// Subtype 0 (9.3.3.6): Capability, Listen Interval, elements.
+    AssociationRequest,
+    /// Subtype 1 (9.3.3.7): Capability, Status Code, AID, elements.
+    AssociationResponse,
+    /// Subtype 2 (9.3.3.8): Capability, Listen Interval, Current AP, elements.
+    ReassociationRequest,
+    /// Subtype 3 (9.3.3.9): Capability, Status Code, AID, elements.
+    ReassociationResponse,
+    /// Subtype 4 (9.3.3.10): elements only.
+    ProbeRequest,
+    /// Subtype 5 (9.3.3.11): Timestamp, Beacon Interval, Capability, elements.
+    ProbeResponse,
+    /// Subtype 8 (9.3.3.3): Timestamp, Beacon Interval, Capability, elements.
+    Beacon,
+}
+
+impl ManagementSubtype {
+    /// The subtype of Frame Control byte 0 (protocol version 0, type 0
+    /// management, subtype in bits 7..4); None for any other frame.
+    pub const fn from_frame_control(byte_0: u8) -> Option<Self> {
+        // 802.11-2020 9.2.4.1.1: bits 1..0 protocol version (0), bits 3..2 type (0 = management).
+        if byte_0 & 0x0F != 0 {
+            return None;
+        }
+        match byte_0 >> 4 {
+            0 => Some(ManagementSubtype::AssociationRequest),
+            1 => Some(ManagementSubtype::AssociationResponse),
+            2 => Some(ManagementSubtype::ReassociationRequest),
+            3 => Some(ManagementSubtype::ReassociationResponse),
+            4 => Some(ManagementSubtype::ProbeRequest),
+            5 => Some(ManagementSubtype::ProbeResponse),
+            8 => Some(ManagementSubtype::Beacon),
+            _ => None,
+        }
+    }
+
+    /// Frame Control byte 0 of this subtype.
+    pub const fn frame_control(self) -> u8 {
+        let subtype: u8 = match self {
+            ManagementSubtype::AssociationRequest => 0,
+            ManagementSubtype::AssociationResponse => 1,
+            ManagementSubtype::ReassociationRequest => 2,
+            ManagementSubtype::ReassociationResponse => 3,
+            ManagementSubtype::ProbeRequest => 4,
+            ManagementSubtype::ProbeResponse => 5,
+            ManagementSubtype::Beacon => 8,
+        };
+        subtype << 4
+    }
+
+    /// Bytes of fixed fields between the MAC header and the first element.
+    pub const fn fixed_fields_len(self) -> usize {
+        match self {
+            // Capability (2) + Listen Interval (2).
+            ManagementSubtype::AssociationRequest => 4,
+            // Capability (2) + Status Code (2) + AID (2).
+            ManagementSubtype::AssociationResponse | ManagementSubtype::ReassociationResponse => 6,
+            // Capability (2) + Listen Interval (2) + Current AP Address (6).
+            ManagementSubtype::ReassociationRequest => 10,
+            ManagementSubtype::ProbeRequest => 0,
+            // Timestamp (8) + Beacon Interval (2) + Capability (2).
+            ManagementSubtype::ProbeResponse | ManagementSubtype::Beacon => field::BEACON_FIXED_SIZE,
+        }
+    }
+
+    /// The name in JSON output: `beacon`, `probe_response`, …
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            ManagementSubtype::AssociationRequest => "association_request",
+            ManagementSubtype::AssociationResponse => "association_response",
+            ManagementSubtype::ReassociationRequest => "reassociation_request",
+            ManagementSubtype::ReassociationResponse => "reassociation_response",
+            ManagementSubtype::ProbeRequest => "probe_request",
+            ManagementSubtype::ProbeResponse => "probe_response",
+            ManagementSubtype::Beacon => "beacon",
+        }
+    }
+}
+
+impl core::fmt::Display for ManagementSubtype {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The management subtype of an 802.11 frame (no radio header), when it is
+/// one whose body carries elements; None for action, control and data frames.
+pub fn management_subtype(frame: &[u8]) -> Option<ManagementSubtype> {
+    ManagementSubtype::from_frame_control(*frame.first()?)
 }
 
 /// [`parse_80211`], keeping only Remote ID.
@@ -233,17 +338,25 @@ fn address_at(header: &[u8], range: core::ops::Range<usize>) -> Result<[u8; 6], 
     Reader::new(bytes).array::<6>("802.11 address")
 }
 
-fn parse_beacon_body<'a>(
+fn parse_element_body<'a>(
+    subtype: ManagementSubtype,
     body: &'a [u8],
     transmitter: [u8; 6],
     bssid: [u8; 6],
 ) -> Result<WifiFrame<'a>, TransportError> {
     let mut reader = Reader::new(body);
-    // 802.11-2020 Table 9-34 (Beacon frame body): Timestamp, Beacon Interval,
-    // Capability Information, then elements.
-    let tsf = reader.u64_le("beacon timestamp")?;
-    let _interval = reader.u16_le("beacon interval")?;
-    let _capability = reader.u16_le("capability information")?;
+    // 802.11-2020 Table 9-34 (Beacon frame body), Table 9-40 (Probe Response):
+    // Timestamp, Beacon Interval, Capability Information, then elements.
+    // The other subtypes: their fixed fields (9.3.3.6–9.3.3.10), then elements.
+    let tsf = if subtype == ManagementSubtype::Beacon || subtype == ManagementSubtype::ProbeResponse {
+        let tsf = reader.u64_le("beacon timestamp")?;
+        let _interval = reader.u16_le("beacon interval")?;
+        let _capability = reader.u16_le("capability information")?;
+        tsf
+    } else {
+        let _fixed = reader.take(subtype.fixed_fields_len(), "management frame fixed fields")?;
+        0
+    };
     let mut elements = reader;
     while !elements.is_empty() {
         let id = elements.u8("element ID")?;
@@ -278,7 +391,9 @@ fn parse_beacon_body<'a>(
                 }));
             }
             // Wi-Fi Aware 4.0 9.5.1: the NAN IE in beacons is `DD len 50 6F 9A 13 attributes`.
-            [a, b, c, NAN_OUI_TYPE, attributes @ ..] if [*a, *b, *c] == WFA_OUI => {
+            [a, b, c, NAN_OUI_TYPE, attributes @ ..]
+                if [*a, *b, *c] == WFA_OUI && subtype == ManagementSubtype::Beacon =>
+            {
                 return parse_nan_beacon_attributes(attributes, transmitter, bssid, tsf).map(WifiFrame::NanSyncBeacon);
             }
             _ => {}
@@ -587,6 +702,7 @@ mod tests {
 
     use super::*;
     use proptest::prelude::*;
+    use std::string::ToString;
     use std::vec;
     use std::vec::Vec;
 
@@ -664,6 +780,53 @@ mod tests {
         let mut expected = hex(NAN_SDF);
         expected[22..24].fill(0);
         assert_eq!(&out[..len], &expected[..]);
+    }
+
+    #[test]
+    fn probe_responses_and_other_management_frames_carry_the_vendor_ie() {
+        let beacon = hex(BEACON);
+        // A probe response has the beacon's body: FC 0x50, DA = the prober.
+        let mut probe_response = beacon.clone();
+        probe_response[0] = 0x50;
+        probe_response[4..10].copy_from_slice(&[0x02, 0xAA, 0xBB, 0xCC, 0xDD, 0xEE]);
+        assert_eq!(management_subtype(&probe_response), Some(ManagementSubtype::ProbeResponse));
+        let parsed = parse_remote_id(&probe_response).unwrap().unwrap();
+        assert_eq!((parsed.transport, parsed.address, parsed.counter), (Transport::WifiBeacon, MAC, 0x22));
+        assert_eq!(parsed.payload, parse_remote_id(&beacon).unwrap().unwrap().payload);
+        // The elements of the beacon behind each subtype's own fixed fields.
+        let elements = &beacon[36..];
+        for subtype in [
+            ManagementSubtype::AssociationRequest,
+            ManagementSubtype::AssociationResponse,
+            ManagementSubtype::ReassociationRequest,
+            ManagementSubtype::ReassociationResponse,
+            ManagementSubtype::ProbeRequest,
+        ] {
+            let mut frame = beacon[..24].to_vec();
+            frame[0] = subtype.frame_control();
+            frame.extend(core::iter::repeat_n(0x5A, subtype.fixed_fields_len()));
+            frame.extend_from_slice(elements);
+            assert_eq!(management_subtype(&frame), Some(subtype));
+            let parsed = parse_remote_id(&frame).unwrap().unwrap_or_else(|| panic!("{subtype}"));
+            assert_eq!((parsed.counter, parsed.payload.len()), (0x22, 28), "{subtype}");
+            // Cut inside the fixed fields: a typed error, not a panic.
+            if subtype.fixed_fields_len() > 0 {
+                assert!(matches!(parse_80211(&frame[..25]), Err(TransportError::Truncated { .. })), "{subtype}");
+            }
+        }
+        // A NAN IE makes a sync beacon only in a beacon.
+        let mut sync = hex(SYNC_BEACON);
+        sync[0] = 0x50;
+        assert_eq!(parse_80211(&sync), Ok(WifiFrame::Other));
+        // Other frames: control (RTS 0xB4), data (0x08), management subtypes without elements (ATIM 0x90).
+        for fc in [0xB4u8, 0x08, 0x90, 0x81] {
+            assert_eq!(management_subtype(&[fc, 0]), None);
+            let mut frame = beacon.clone();
+            frame[0] = fc;
+            assert_eq!(parse_80211(&frame), Ok(WifiFrame::Other), "{fc:#04x}");
+        }
+        assert_eq!(management_subtype(&[]), None);
+        assert_eq!(ManagementSubtype::ProbeResponse.to_string(), "probe_response");
     }
 
     #[test]
