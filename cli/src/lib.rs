@@ -488,14 +488,16 @@ pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
         None => "null",
     };
     // Wi-Fi beacon mode: which management frame carried the vendor IE.
-    let subtype = match packet.outcome {
-        ridx::capture::Outcome::RemoteId(ridx::capture::RemoteIdInfo { wifi_subtype: Some(subtype), .. }) => {
-            std::format!(r#","subtype":"{subtype}""#)
-        }
-        _ => String::new(),
+    let (subtype, rssi) = match packet.outcome {
+        ridx::capture::Outcome::RemoteId(info) => (
+            info.wifi_subtype.map(|s| std::format!(r#","subtype":"{s}""#)).unwrap_or_default(),
+            // HCI logs (btsnoop): the RSSI the controller reported.
+            info.rssi_dbm.map(|r| std::format!(r#","rssi_dbm":{r}"#)).unwrap_or_default(),
+        ),
+        _ => (String::new(), String::new()),
     };
     Some(std::format!(
-        r#"{{"frame":{},"time":{},"transport":"{}"{},"address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
+        r#"{{"frame":{},"time":{},"transport":"{}"{},"address":"{}","counter":{},"crc_ok":{}{},"hex":"{}","message":{}}}"#,
         packet.frame,
         json_number(packet.time),
         frame.transport,
@@ -503,6 +505,7 @@ pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
         address_text(&frame.address),
         frame.counter,
         crc_ok,
+        rssi,
         j::hex(frame.payload),
         payload_value_json(frame.payload),
     ))

@@ -69,7 +69,7 @@ enum Command {
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
     Capture {
-        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
+        /// The capture file (pcap or pcapng: radiotap/802.11, nRF Sniffer, BLE LL, HCI; or btsnoop: Android's HCI snoop log, `btmon -w`); `-` reads standard input.
         file: std::path::PathBuf,
         /// Print one summary per aircraft (tracker) instead of the frames.
         #[arg(long)]

@@ -23,8 +23,11 @@
 //! # Formats
 //!
 //! The file format is told by its first four bytes: the four pcap magics
-//! (µs or ns, either byte order) or the pcapng Section Header Block type
-//! `0A 0D 0D 0A`. The records are delimited and decoded by the `pcap-file`
+//! (µs or ns, either byte order), the pcapng Section Header Block type
+//! `0A 0D 0D 0A`, or `btsn` of the btsnoop identification (Android's HCI
+//! snoop log, `btmon -w`: [`btsnoop`], whose records are handed on as the
+//! pcap link types 201 and 254, and whose HCI advertising reports give the
+//! RSSI, [`RemoteIdInfo::rssi_dbm`]). The records are delimited and decoded by the `pcap-file`
 //! crate's parsers; this module only feeds them bytes, so the memory it
 //! holds is one fixed read buffer plus each packet's own bytes.
 //!
@@ -72,9 +75,10 @@ use pcap_file::pcapng::blocks::interface_description::InterfaceDescriptionOption
 use pcap_file::pcapng::{Block, PcapNgParser};
 use pcap_file::{Endianness, PcapError, TsResolution};
 
+use super::btsnoop;
 use crate::transport::sniffer::{self, LinkType};
 use crate::transport::{BlePhy, RemoteIdFrame, Transport, TransportError};
-use crate::transport::{radiotap, wifi};
+use crate::transport::{hci, radiotap, wifi};
 
 /// The largest packet accepted, in bytes (64 KiB).
 pub const MAX_PACKET_SIZE: usize = 64 * 1024;
@@ -100,8 +104,8 @@ pub enum CaptureError {
     /// The source could not be read.
     #[error("cannot read the capture: {0}")]
     Io(#[from] std::io::Error),
-    /// The first four bytes are neither a pcap magic nor a pcapng section header.
-    #[error("not a pcap or pcapng file (it starts with {magic:02x?})")]
+    /// The first four bytes are neither a pcap magic, a pcapng section header nor btsnoop's.
+    #[error("not a pcap, pcapng or btsnoop file (it starts with {magic:02x?})")]
     UnknownFormat {
         /// The first bytes of the file (fewer than four if it is that short).
         magic: Vec<u8>,
@@ -143,7 +147,7 @@ pub enum CaptureError {
     /// A file header or a record the reader cannot delimit: reading stops.
     #[error("bad {format} file at byte {offset}: {reason}")]
     Malformed {
-        /// "pcap" or "pcapng".
+        /// "pcap", "pcapng" or "btsnoop".
         format: &'static str,
         /// Offset of the record in the file.
         offset: u64,
@@ -185,6 +189,8 @@ pub struct RemoteIdInfo {
     /// Wi-Fi: the management frame the vendor IE came in (beacon, probe
     /// response, …); None for BLE and NAN.
     pub wifi_subtype: Option<wifi::ManagementSubtype>,
+    /// The RSSI in dBm, when the capture records it (HCI advertising reports).
+    pub rssi_dbm: Option<i8>,
     payload_start: usize,
     payload_len: usize,
 }
@@ -268,6 +274,7 @@ fn classify(link_type: u32, data: &[u8]) -> Outcome {
                 wifi_subtype: (frame.transport == Transport::WifiBeacon)
                     .then(|| ieee80211_subtype(link, data))
                     .flatten(),
+                rssi_dbm: rssi_of(link, data),
                 payload_start,
                 payload_len: frame.payload.len(),
             })
@@ -284,6 +291,16 @@ fn ieee80211_subtype(link: LinkType, data: &[u8]) -> Option<wifi::ManagementSubt
         LinkType::Ieee80211Radiotap => wifi::management_subtype(radiotap::parse(data).ok()?.1),
         _ => None,
     }
+}
+
+/// The RSSI a capture records with the packet: the HCI report's.
+fn rssi_of(link: LinkType, data: &[u8]) -> Option<i8> {
+    let report = match link {
+        LinkType::BluetoothHciH4WithPhdr => hci::parse_h4_with_phdr(data),
+        LinkType::BluetoothLinuxMonitor => hci::parse_linux_monitor(data),
+        _ => return None,
+    };
+    report.ok().flatten()?.rssi_dbm
 }
 
 /// Counts kept while reading, for a summary.
@@ -385,6 +402,7 @@ impl Resolution {
 enum Format {
     Pcap { parser: PcapParser, link_type: u32, nanoseconds: bool },
     PcapNg { parser: PcapNgParser, interfaces: Vec<Interface> },
+    Btsnoop { datalink: btsnoop::Datalink },
 }
 
 impl Format {
@@ -392,6 +410,7 @@ impl Format {
         match self {
             Format::Pcap { .. } => "pcap",
             Format::PcapNg { .. } => "pcapng",
+            Format::Btsnoop { .. } => "btsnoop",
         }
     }
 }
@@ -501,6 +520,11 @@ impl<R: Read> CaptureReader<R> {
                 let parser = reader.parse_header(PcapNgParser::new, "pcapng")?;
                 Format::PcapNg { parser, interfaces: Vec::new() }
             }
+            // The first four bytes of btsnoop's "btsnoop\0".
+            [b'b', b't', b's', b'n'] => {
+                let header = reader.parse_header(btsnoop::parse_header, "btsnoop")?;
+                Format::Btsnoop { datalink: header.datalink }
+            }
             _ => return Err(CaptureError::UnknownFormat { magic }),
         };
         Ok(reader)
@@ -516,7 +540,7 @@ impl<R: Read> CaptureReader<R> {
         self.offset
     }
 
-    /// "pcap" or "pcapng".
+    /// "pcap", "pcapng" or "btsnoop".
     pub fn format(&self) -> &'static str {
         self.format.name()
     }
@@ -612,7 +636,7 @@ impl<R: Read> CaptureReader<R> {
     /// Whether the record at the start of `bytes` holds a packet.
     fn is_packet_record(&self, bytes: &[u8]) -> bool {
         match &self.format {
-            Format::Pcap { .. } => true,
+            Format::Pcap { .. } | Format::Btsnoop { .. } => true,
             Format::PcapNg { parser, .. } => {
                 let block_type = read_u32(bytes, 0, parser.section().endianness).unwrap_or(0);
                 matches!(block_type, PACKET_BLOCK | SIMPLE_PACKET_BLOCK | ENHANCED_PACKET_BLOCK)
@@ -683,6 +707,7 @@ fn declared_length(format: &Format, bytes: &[u8]) -> u64 {
     let length = match format {
         Format::Pcap { parser, .. } => read_u32(bytes, 8, parser.header().endianness),
         Format::PcapNg { parser, .. } => read_u32(bytes, 4, parser.section().endianness),
+        Format::Btsnoop { .. } => read_u32(bytes, 4, Endianness::Big),
     };
     length.map_or(u64::MAX, u64::from)
 }
@@ -718,6 +743,12 @@ fn parse_record(format: &mut Format, bytes: &[u8], frame: u64) -> Result<(usize,
                 }
             };
             Ok((used, record))
+        }
+        Format::Btsnoop { datalink } => {
+            let (record, used) = btsnoop::parse_record(bytes, MAX_PACKET_SIZE)?;
+            let (link_type, data) = record.to_pcap(*datalink);
+            let time = Some(record.unix_time());
+            Ok((used, Record::Packet { time, link_type, original_len: record.original_len, data }))
         }
         Format::PcapNg { parser, interfaces } => {
             let (rest, raw) = parser.next_raw_block(bytes)?;

@@ -32,6 +32,7 @@
 //! | [`wifi`] | 802.11 beacon / NAN SDF / NAN sync beacon; builders | 105 (plain 802.11) |
 //! | [`radiotap`] | the radiotap header in front of an 802.11 frame | 127 |
 //! | [`sniffer`] | BLE pseudo-headers: nRF Sniffer, LE_LL_WITH_PHDR, LE_LL | 272, 256, 251 |
+//! | [`hci`] | HCI LE (Extended) Advertising Report events, as a host logs them | 201 (H4 with direction), 254 (Linux monitor) |
 //!
 //! # No-panic contract
 //!
@@ -53,6 +54,7 @@
 #![cfg_attr(not(test), deny(clippy::indexing_slicing, clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod ble;
+pub mod hci;
 pub mod radiotap;
 pub mod sizes;
 pub mod sniffer;

@@ -8,6 +8,8 @@
 //! | 251 | LINKTYPE_BLUETOOTH_LE_LL | nothing: the packet starts at the Access Address |
 //! | 127 | LINKTYPE_IEEE802_11_RADIOTAP | radiotap header ([`radiotap`]) |
 //! | 105 | LINKTYPE_IEEE802_11 | nothing (an FCS, if any, is not announced; none is assumed) |
+//! | 201 | LINKTYPE_BLUETOOTH_HCI_H4_WITH_PHDR | direction (4), H4 packet type: an HCI event ([`hci`]) |
+//! | 254 | LINKTYPE_BLUETOOTH_LINUX_MONITOR | adapter index (2), opcode (2): an HCI event ([`hci`]) |
 //!
 //! # nRF Sniffer for Bluetooth LE, protocol versions 1–3 (Wireshark `packet-nordic_ble.c`)
 //!
@@ -41,7 +43,7 @@
 //! | 8 | 2 | flags: 0x0001 de-whitened, 0x0002 signal valid, 0x0004 noise valid, 0x0008 decrypted, 0x0010 ref. AA valid, 0x0020 AA offenses valid, 0x0040 channel aliased, 0x0380 PDU type, 0x0400 CRC checked, 0x0800 CRC valid, 0x1000 MIC checked, 0x2000 MIC valid, 0xC000 PHY (0 1M, 1 2M, 2 Coded) |
 //! | 10 | … | the LE packet from the Access Address (no preamble) |
 
-use super::{BlePhy, Reader, RemoteIdFrame, TransportError, ble, radiotap, wifi};
+use super::{BlePhy, Reader, RemoteIdFrame, TransportError, ble, hci, radiotap, wifi};
 
 /// The pcap link types this module reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -56,6 +58,10 @@ pub enum LinkType {
     BluetoothLeLlWithPhdr,
     /// 272: nRF Sniffer for Bluetooth LE.
     NordicBle,
+    /// 201: Bluetooth HCI H4 with a 4-byte direction header ([`hci`]).
+    BluetoothHciH4WithPhdr,
+    /// 254: Linux Bluetooth monitor, adapter index and opcode ([`hci`]).
+    BluetoothLinuxMonitor,
 }
 
 impl LinkType {
@@ -67,6 +73,8 @@ impl LinkType {
             251 => Some(LinkType::BluetoothLeLl),
             256 => Some(LinkType::BluetoothLeLlWithPhdr),
             272 => Some(LinkType::NordicBle),
+            201 => Some(LinkType::BluetoothHciH4WithPhdr),
+            254 => Some(LinkType::BluetoothLinuxMonitor),
             _ => None,
         }
     }
@@ -79,6 +87,8 @@ impl LinkType {
             LinkType::BluetoothLeLl => 251,
             LinkType::BluetoothLeLlWithPhdr => 256,
             LinkType::NordicBle => 272,
+            LinkType::BluetoothHciH4WithPhdr => 201,
+            LinkType::BluetoothLinuxMonitor => 254,
         }
     }
 }
@@ -289,6 +299,8 @@ pub fn parse_remote_id(link_type: LinkType, frame: &[u8]) -> Result<Option<Remot
         LinkType::BluetoothLeLl => le_ll(frame)?,
         LinkType::BluetoothLeLlWithPhdr => le_ll_phdr(frame)?,
         LinkType::NordicBle => nordic(frame)?,
+        LinkType::BluetoothHciH4WithPhdr => return hci::parse_h4_with_phdr(frame).map(|f| f.map(|f| f.frame)),
+        LinkType::BluetoothLinuxMonitor => return hci::parse_linux_monitor(frame).map(|f| f.map(|f| f.frame)),
     };
     if !capture.dewhitened {
         return Err(TransportError::UnsupportedValue { field: "LE_LL_WITH_PHDR de-whitened flag", value: 0 });
