@@ -501,7 +501,7 @@ fn refused_and_broken_files() {
     std::fs::write(&path, b"this is not a capture").unwrap();
     let (_, stderr, ok) = ridx_capture(&[], &path);
     assert!(!ok);
-    assert!(stderr.contains("not a pcap or pcapng file"), "{stderr}");
+    assert!(stderr.contains("not a pcap, pcapng or btsnoop file"), "{stderr}");
 
     // A good frame, then a record cut short: the good one is printed, the
     // end is reported and the exit status says so.
