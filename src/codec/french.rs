@@ -1,0 +1,724 @@
+//! The French electronic-signalling beacon ("signalement électronique à
+//! distance", arrêté du 27 décembre 2019): the TLVs a drone above 800 g sends
+//! in France, decoded and encoded bit-exact. `spec/french_fields.csv` is the
+//! normative table; `tests/french_spec.rs` holds this file to it.
+//!
+//! It is a codec, not a transport: the same TLV string is what the
+//! reference C library's `frdid_build` writes and what its
+//! `frdid_wifi_build_beacon_frame` puts in a Wi-Fi beacon's vendor IE
+//! (`DD len 6A 5C 35 01 TLVs`, OUI 6A:5C:35 of the SGDSN, type 1;
+//! [`crate::transport::wifi::find_vendor_broadcast`] finds it). There is no
+//! message counter and no check value.
+//!
+//! # TLVs
+//!
+//! Each TLV is `type (1) length (1) value`; values are big-endian, signed ones
+//! two's complement.
+//!
+//! | type | length | field | unit | range |
+//! |---|---|---|---|---|
+//! | 1 | 1 | protocol version | — | 1 |
+//! | 2 | 30 | French identifier: manufacturer (3), model (3), serial (24) | ASCII, zero-padded | any bytes |
+//! | 3 | 0–255 | ANSI/CTA-2063 serial number | ASCII | any bytes |
+//! | 4 | 4 | latitude | 10⁻⁵ degree | −90°..=90° |
+//! | 5 | 4 | longitude | 10⁻⁵ degree | −180°..=180° |
+//! | 6 | 2 | altitude above mean sea level | metre | i16 |
+//! | 7 | 2 | height above the take-off point | metre | i16 |
+//! | 8 | 4 | take-off latitude | 10⁻⁵ degree | −90°..=90° |
+//! | 9 | 4 | take-off longitude | 10⁻⁵ degree | −180°..=180° |
+//! | 10 | 1 | horizontal speed | m/s | 0..=255 |
+//! | 11 | 2 | true course | degree | 0..=359 |
+//!
+//! Every TLV may be absent (the reference leaves out a position of 0/0, an
+//! altitude of −1000 m, a speed of 255 and a course of 361); each appears at
+//! most once. A type this table does not define is kept as bytes
+//! ([`FrenchRemoteId::unknown_tlvs`]), never interpreted. The encoder writes
+//! the TLVs in type order, as the reference does, then the unknown ones.
+
+/// TLV type codes and value lengths (`spec/french_fields.csv`).
+pub mod tlv {
+    /// Protocol version.
+    pub const VERSION: u8 = 1;
+    /// French identifier (30 bytes).
+    pub const FRENCH_ID: u8 = 2;
+    /// ANSI/CTA-2063 serial number (variable).
+    pub const ANSI_CTA_2063_ID: u8 = 3;
+    /// Latitude.
+    pub const LATITUDE: u8 = 4;
+    /// Longitude.
+    pub const LONGITUDE: u8 = 5;
+    /// Altitude above mean sea level.
+    pub const ALTITUDE: u8 = 6;
+    /// Height above the take-off point.
+    pub const HEIGHT: u8 = 7;
+    /// Take-off latitude.
+    pub const TAKEOFF_LATITUDE: u8 = 8;
+    /// Take-off longitude.
+    pub const TAKEOFF_LONGITUDE: u8 = 9;
+    /// Horizontal speed.
+    pub const HORIZONTAL_SPEED: u8 = 10;
+    /// True course.
+    pub const TRUE_COURSE: u8 = 11;
+
+    /// The value length of a defined type; None for the variable-length
+    /// ANSI id and for undefined types.
+    pub const fn fixed_length(kind: u8) -> Option<usize> {
+        match kind {
+            VERSION | HORIZONTAL_SPEED => Some(1),
+            FRENCH_ID => Some(super::FRENCH_ID_SIZE),
+            LATITUDE | LONGITUDE | TAKEOFF_LATITUDE | TAKEOFF_LONGITUDE => Some(4),
+            ALTITUDE | HEIGHT | TRUE_COURSE => Some(2),
+            _ => None,
+        }
+    }
+
+    /// The field name of a defined type, as in `spec/french_fields.csv`.
+    pub const fn name(kind: u8) -> Option<&'static str> {
+        Some(match kind {
+            VERSION => "version",
+            FRENCH_ID => "french_id",
+            ANSI_CTA_2063_ID => "ansi_cta2063_id",
+            LATITUDE => "latitude",
+            LONGITUDE => "longitude",
+            ALTITUDE => "altitude",
+            HEIGHT => "height",
+            TAKEOFF_LATITUDE => "takeoff_latitude",
+            TAKEOFF_LONGITUDE => "takeoff_longitude",
+            HORIZONTAL_SPEED => "horizontal_speed",
+            TRUE_COURSE => "true_course",
+            _ => return None,
+        })
+    }
+}
+
+/// Size of the French identifier.
+pub const FRENCH_ID_SIZE: usize = 30;
+/// The only protocol version defined.
+pub const PROTOCOL_VERSION: u8 = 1;
+/// OUI of the vendor IE (SGDSN).
+pub const OUI: [u8; 3] = [0x6A, 0x5C, 0x35];
+/// OUI type of the vendor IE.
+pub const OUI_TYPE: u8 = 0x01;
+/// Largest latitude, 10⁻⁵ degree.
+pub const MAX_LATITUDE: i32 = 9_000_000;
+/// Largest longitude, 10⁻⁵ degree.
+pub const MAX_LONGITUDE: i32 = 18_000_000;
+/// Largest true course, degrees.
+pub const MAX_COURSE: u16 = 359;
+
+/// What is wrong with French TLVs, or with a value given to build them.
+#[non_exhaustive]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum FrenchError {
+    /// The input ends inside a TLV.
+    #[error("French TLV {kind}: needs {needed} bytes, {have} left")]
+    Truncated {
+        /// The TLV type (0 when the type byte itself is missing).
+        kind: u8,
+        /// Bytes it needs.
+        needed: usize,
+        /// Bytes there are.
+        have: usize,
+    },
+    /// A defined TLV whose length is not its type's.
+    #[error("French TLV {field} (type {kind}): length {length}, the type has {expected}")]
+    BadLength {
+        /// Field name.
+        field: &'static str,
+        /// The TLV type.
+        kind: u8,
+        /// The length byte.
+        length: u8,
+        /// The length the type has.
+        expected: u8,
+    },
+    /// A TLV type that appears twice.
+    #[error("French TLV {field} (type {kind}) appears twice")]
+    Duplicate {
+        /// Field name.
+        field: &'static str,
+        /// The TLV type.
+        kind: u8,
+    },
+    /// A value outside its range.
+    #[error("French {field} = {value} is outside {min}..={max}")]
+    OutOfRange {
+        /// Field name.
+        field: &'static str,
+        /// The value (raw units: 10⁻⁵ degree, degree, …).
+        value: i64,
+        /// Smallest allowed.
+        min: i64,
+        /// Largest allowed.
+        max: i64,
+    },
+    /// A protocol version other than 1.
+    #[error("French protocol version {version} (only 1 is defined)")]
+    UnsupportedVersion {
+        /// The version byte.
+        version: u8,
+    },
+    /// The ANSI id given to the encoder is longer than a TLV holds.
+    #[error("French ANSI/CTA-2063 id of {length} bytes (a TLV holds at most 255)")]
+    AnsiIdTooLong {
+        /// Its length.
+        length: usize,
+    },
+    /// The output buffer is too small.
+    #[error("output buffer too small: needs {needed} bytes, has {have}")]
+    BufferTooSmall {
+        /// Bytes needed.
+        needed: usize,
+        /// Bytes there are.
+        have: usize,
+    },
+}
+
+/// A latitude in 10⁻⁵ degree, −90°..=90°.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Latitude(i32);
+
+/// A longitude in 10⁻⁵ degree, −180°..=180°.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Longitude(i32);
+
+macro_rules! coordinate {
+    ($name:ident, $max:ident, $what:literal) => {
+        impl $name {
+            /// From 10⁻⁵ degree; out of range is an error naming `field`.
+            pub const fn try_new(field: &'static str, raw: i32) -> Result<Self, FrenchError> {
+                if raw < -$max || raw > $max {
+                    return Err(FrenchError::OutOfRange {
+                        field,
+                        value: raw as i64,
+                        min: -($max as i64),
+                        max: $max as i64,
+                    });
+                }
+                Ok($name(raw))
+            }
+
+            /// From degrees, rounded to the nearest 10⁻⁵ degree (the
+            /// reference's `trunc(1e5·x + 0.5)` differs for negative values,
+            /// `../shared/design/C_API.md`).
+            pub fn from_degrees(field: &'static str, degrees: f64) -> Result<Self, FrenchError> {
+                let raw = degrees * 1e5;
+                let magnitude = if raw < 0.0 { -raw } else { raw };
+                if raw.is_nan() || magnitude > $max as f64 + 0.5 {
+                    return Err(FrenchError::OutOfRange {
+                        field,
+                        value: if raw.is_nan() { 0 } else { raw as i64 },
+                        min: -($max as i64),
+                        max: $max as i64,
+                    });
+                }
+                // |raw| ≤ max + 0.5 fits i32; round half away from zero.
+                let rounded = if raw < 0.0 { -((-raw + 0.5) as i64) } else { (raw + 0.5) as i64 };
+                Self::try_new(field, rounded as i32)
+            }
+
+            /// 10⁻⁵ degree.
+            pub const fn raw(self) -> i32 {
+                self.0
+            }
+
+            #[doc = concat!("Degrees of ", $what, ".")]
+            pub fn degrees(self) -> f64 {
+                f64::from(self.0) / 1e5
+            }
+        }
+    };
+}
+coordinate!(Latitude, MAX_LATITUDE, "latitude");
+coordinate!(Longitude, MAX_LONGITUDE, "longitude");
+
+/// A true course in whole degrees, 0..=359.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Course(u16);
+
+impl Course {
+    /// From degrees; above 359 is an error.
+    pub const fn try_new(degrees: u16) -> Result<Self, FrenchError> {
+        if degrees > MAX_COURSE {
+            return Err(FrenchError::OutOfRange {
+                field: "true_course",
+                value: degrees as i64,
+                min: 0,
+                max: MAX_COURSE as i64,
+            });
+        }
+        Ok(Course(degrees))
+    }
+
+    /// Degrees.
+    pub const fn degrees(self) -> u16 {
+        self.0
+    }
+}
+
+/// The 30-byte French identifier: manufacturer trigram (3), model (3),
+/// serial number (24), zero-padded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FrenchId(pub [u8; FRENCH_ID_SIZE]);
+
+impl FrenchId {
+    /// From text: up to 30 bytes, zero-padded (longer text is cut, as the
+    /// reference's `strncpy` cuts it).
+    pub fn from_text(text: &[u8]) -> Self {
+        let mut id = [0u8; FRENCH_ID_SIZE];
+        for (slot, byte) in id.iter_mut().zip(text) {
+            *slot = *byte;
+        }
+        FrenchId(id)
+    }
+
+    /// The bytes before the zero padding.
+    pub fn text(&self) -> &[u8] {
+        let end = self.0.iter().rposition(|&b| b != 0).map_or(0, |i| i + 1);
+        self.0.get(..end).unwrap_or(&[])
+    }
+
+    /// Bytes 0..3: the manufacturer trigram.
+    pub fn manufacturer(&self) -> &[u8] {
+        self.0.get(0..3).unwrap_or(&[])
+    }
+
+    /// Bytes 3..6: the model.
+    pub fn model(&self) -> &[u8] {
+        self.0.get(3..6).unwrap_or(&[])
+    }
+
+    /// Bytes 6..30: the serial number (padding included).
+    pub fn serial(&self) -> &[u8] {
+        self.0.get(6..).unwrap_or(&[])
+    }
+}
+
+/// TLVs of types this table does not define, as they were received.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct UnknownTlvs<'a> {
+    /// The whole TLV string they were found in (walked again on iteration).
+    area: &'a [u8],
+}
+
+impl<'a> UnknownTlvs<'a> {
+    /// None.
+    pub const NONE: UnknownTlvs<'static> = UnknownTlvs { area: &[] };
+
+    /// `(type, value)` of each undefined TLV, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (u8, &'a [u8])> + 'a {
+        walk(self.area).filter_map(Result::ok).filter(|(kind, _)| tlv::name(*kind).is_none())
+    }
+
+    /// How many there are.
+    pub fn len(&self) -> usize {
+        self.iter().count()
+    }
+
+    /// True when there are none.
+    pub fn is_empty(&self) -> bool {
+        self.iter().next().is_none()
+    }
+}
+
+/// Walks `type length value` triples.
+fn walk(area: &[u8]) -> impl Iterator<Item = Result<(u8, &[u8]), FrenchError>> {
+    let mut rest = area;
+    let mut failed = false;
+    core::iter::from_fn(move || {
+        if rest.is_empty() || failed {
+            return None;
+        }
+        let item = match rest {
+            [kind] => Err(FrenchError::Truncated { kind: *kind, needed: 1, have: 0 }),
+            [kind, length, tail @ ..] => match tail.split_at_checked(usize::from(*length)) {
+                Some((value, after)) => {
+                    rest = after;
+                    Ok((*kind, value))
+                }
+                None => Err(FrenchError::Truncated { kind: *kind, needed: usize::from(*length), have: tail.len() }),
+            },
+            [] => return None,
+        };
+        failed = item.is_err();
+        Some(item)
+    })
+}
+
+/// One French beacon's content. Every field is optional (absent from the TLVs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FrenchRemoteId<'a> {
+    /// TLV 1: the protocol version (1 when present).
+    pub version: Option<u8>,
+    /// TLV 2: the French identifier.
+    pub french_id: Option<FrenchId>,
+    /// TLV 3: the ANSI/CTA-2063 serial number.
+    pub ansi_cta2063_id: Option<&'a [u8]>,
+    /// TLV 4: latitude.
+    pub latitude: Option<Latitude>,
+    /// TLV 5: longitude.
+    pub longitude: Option<Longitude>,
+    /// TLV 6: altitude above mean sea level, metres.
+    pub altitude_m: Option<i16>,
+    /// TLV 7: height above the take-off point, metres.
+    pub height_m: Option<i16>,
+    /// TLV 8: take-off latitude.
+    pub takeoff_latitude: Option<Latitude>,
+    /// TLV 9: take-off longitude.
+    pub takeoff_longitude: Option<Longitude>,
+    /// TLV 10: horizontal speed, m/s.
+    pub speed_m_s: Option<u8>,
+    /// TLV 11: true course.
+    pub course: Option<Course>,
+    /// TLVs of undefined types.
+    pub unknown: UnknownTlvs<'a>,
+}
+
+impl<'a> FrenchRemoteId<'a> {
+    /// Decodes a TLV string (the vendor IE after `6A 5C 35 01`).
+    ///
+    /// ```
+    /// use ridx::french::FrenchRemoteId;
+    ///
+    /// // Version 1, latitude 48.85837°, true course 270°.
+    /// let tlvs = [0x01, 0x01, 0x01, 0x04, 0x04, 0x00, 0x4A, 0x8D, 0x4D, 0x0B, 0x02, 0x01, 0x0E];
+    /// let beacon = FrenchRemoteId::decode(&tlvs)?;
+    /// assert_eq!(beacon.latitude.map(|l| l.degrees()), Some(48.85837));
+    /// assert_eq!(beacon.course.map(|c| c.degrees()), Some(270));
+    /// let mut out = [0u8; 64];
+    /// assert_eq!(&out[..beacon.encode(&mut out)?], &tlvs);
+    /// assert!(FrenchRemoteId::decode(&[0x0B, 0x02, 0x01, 0x68]).is_err()); // 360°
+    /// # Ok::<(), ridx::french::FrenchError>(())
+    /// ```
+    pub fn decode(tlvs: &'a [u8]) -> Result<Self, FrenchError> {
+        let mut out = FrenchRemoteId { unknown: UnknownTlvs { area: tlvs }, ..FrenchRemoteId::default() };
+        let mut seen = 0u16;
+        for item in walk(tlvs) {
+            let (kind, value) = item?;
+            let Some(field) = tlv::name(kind) else { continue };
+            // spec/french_fields.csv: each defined TLV at most once.
+            if seen & (1 << kind) != 0 {
+                return Err(FrenchError::Duplicate { field, kind });
+            }
+            seen |= 1 << kind;
+            if let Some(expected) = tlv::fixed_length(kind)
+                && value.len() != expected
+            {
+                return Err(FrenchError::BadLength {
+                    field,
+                    kind,
+                    length: value.len() as u8,
+                    expected: expected as u8,
+                });
+            }
+            let be32 = || value.try_into().map(i32::from_be_bytes).unwrap_or(0);
+            let be16 = || value.try_into().map(i16::from_be_bytes).unwrap_or(0);
+            match kind {
+                tlv::VERSION => {
+                    let version = value.first().copied().unwrap_or(0);
+                    // The arrêté defines version 1 only.
+                    if version != PROTOCOL_VERSION {
+                        return Err(FrenchError::UnsupportedVersion { version });
+                    }
+                    out.version = Some(version);
+                }
+                tlv::FRENCH_ID => out.french_id = value.try_into().ok().map(FrenchId),
+                tlv::ANSI_CTA_2063_ID => out.ansi_cta2063_id = Some(value),
+                tlv::LATITUDE => out.latitude = Some(Latitude::try_new(field, be32())?),
+                tlv::LONGITUDE => out.longitude = Some(Longitude::try_new(field, be32())?),
+                tlv::ALTITUDE => out.altitude_m = Some(be16()),
+                tlv::HEIGHT => out.height_m = Some(be16()),
+                tlv::TAKEOFF_LATITUDE => out.takeoff_latitude = Some(Latitude::try_new(field, be32())?),
+                tlv::TAKEOFF_LONGITUDE => out.takeoff_longitude = Some(Longitude::try_new(field, be32())?),
+                tlv::HORIZONTAL_SPEED => out.speed_m_s = value.first().copied(),
+                tlv::TRUE_COURSE => out.course = Some(Course::try_new(be16() as u16)?),
+                _ => {}
+            }
+        }
+        Ok(out)
+    }
+
+    /// Bytes [`encode`](Self::encode) writes.
+    pub fn encoded_len(&self) -> usize {
+        let fixed = |present: bool, kind: u8| if present { 2 + tlv::fixed_length(kind).unwrap_or(0) } else { 0 };
+        fixed(self.version.is_some(), tlv::VERSION)
+            + fixed(self.french_id.is_some(), tlv::FRENCH_ID)
+            + self.ansi_cta2063_id.map_or(0, |id| 2 + id.len())
+            + fixed(self.latitude.is_some(), tlv::LATITUDE)
+            + fixed(self.longitude.is_some(), tlv::LONGITUDE)
+            + fixed(self.altitude_m.is_some(), tlv::ALTITUDE)
+            + fixed(self.height_m.is_some(), tlv::HEIGHT)
+            + fixed(self.takeoff_latitude.is_some(), tlv::TAKEOFF_LATITUDE)
+            + fixed(self.takeoff_longitude.is_some(), tlv::TAKEOFF_LONGITUDE)
+            + fixed(self.speed_m_s.is_some(), tlv::HORIZONTAL_SPEED)
+            + fixed(self.course.is_some(), tlv::TRUE_COURSE)
+            + self.unknown.iter().map(|(_, v)| 2 + v.len()).sum::<usize>()
+    }
+
+    /// Writes the TLVs in type order (the reference's order), then the
+    /// undefined ones as received; returns the length.
+    pub fn encode(&self, out: &mut [u8]) -> Result<usize, FrenchError> {
+        if let Some(id) = self.ansi_cta2063_id
+            && id.len() > usize::from(u8::MAX)
+        {
+            return Err(FrenchError::AnsiIdTooLong { length: id.len() });
+        }
+        let needed = self.encoded_len();
+        if out.len() < needed {
+            return Err(FrenchError::BufferTooSmall { needed, have: out.len() });
+        }
+        let mut at = 0usize;
+        let mut put = |kind: u8, value: &[u8]| {
+            let end = at + 2 + value.len();
+            if let Some(slot) = out.get_mut(at..end) {
+                if let [k, l, rest @ ..] = slot {
+                    *k = kind;
+                    *l = value.len() as u8;
+                    rest.copy_from_slice(value);
+                }
+                at = end;
+            }
+        };
+        if let Some(version) = self.version {
+            put(tlv::VERSION, &[version]);
+        }
+        if let Some(id) = &self.french_id {
+            put(tlv::FRENCH_ID, &id.0);
+        }
+        if let Some(id) = self.ansi_cta2063_id {
+            put(tlv::ANSI_CTA_2063_ID, id);
+        }
+        if let Some(v) = self.latitude {
+            put(tlv::LATITUDE, &v.raw().to_be_bytes());
+        }
+        if let Some(v) = self.longitude {
+            put(tlv::LONGITUDE, &v.raw().to_be_bytes());
+        }
+        if let Some(v) = self.altitude_m {
+            put(tlv::ALTITUDE, &v.to_be_bytes());
+        }
+        if let Some(v) = self.height_m {
+            put(tlv::HEIGHT, &v.to_be_bytes());
+        }
+        if let Some(v) = self.takeoff_latitude {
+            put(tlv::TAKEOFF_LATITUDE, &v.raw().to_be_bytes());
+        }
+        if let Some(v) = self.takeoff_longitude {
+            put(tlv::TAKEOFF_LONGITUDE, &v.raw().to_be_bytes());
+        }
+        if let Some(v) = self.speed_m_s {
+            put(tlv::HORIZONTAL_SPEED, &[v]);
+        }
+        if let Some(v) = self.course {
+            put(tlv::TRUE_COURSE, &v.degrees().to_be_bytes());
+        }
+        for (kind, value) in self.unknown.iter() {
+            put(kind, value);
+        }
+        Ok(needed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+
+    use super::*;
+    use proptest::prelude::*;
+    use std::vec::Vec;
+
+    fn hex(s: &str) -> Vec<u8> {
+        let s: std::string::String = s.chars().filter(|c| !c.is_whitespace()).collect();
+        (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap()).collect()
+    }
+
+    /// The reference builder's conversion: `trunc(1e5·deg + 0.5)` (x86-64).
+    fn reference_raw(degrees: f64) -> i32 {
+        (degrees * 1e5 + 0.5).trunc() as i32
+    }
+
+    /// `../shared/design/C_API.md`, French test vector A (x86-64 output of `frdid_build`).
+    #[test]
+    fn reference_vector_a() {
+        let mut expected = hex("010101 021E");
+        expected.extend_from_slice(&b"XXXFR1234567890ABCDEFGHIJKLMNOP"[..30]);
+        expected.extend_from_slice(&hex("030E"));
+        expected.extend_from_slice(b"1596F3Q4R7ABCD");
+        expected.extend_from_slice(&hex(
+            "0404004A8D4D 050400038048 06020078 0702002D 0804004A8D4C 090400038048 0A010C 0B02010E",
+        ));
+        assert_eq!(expected.len(), 90);
+        let beacon = FrenchRemoteId {
+            version: Some(1),
+            french_id: Some(FrenchId::from_text(b"XXXFR1234567890ABCDEFGHIJKLMNOP")),
+            ansi_cta2063_id: Some(b"1596F3Q4R7ABCD"),
+            latitude: Some(Latitude::try_new("latitude", reference_raw(48.858370)).unwrap()),
+            longitude: Some(Longitude::try_new("longitude", reference_raw(2.294481)).unwrap()),
+            altitude_m: Some(120),
+            height_m: Some(45),
+            takeoff_latitude: Some(Latitude::from_degrees("takeoff_latitude", 48.85836).unwrap()),
+            takeoff_longitude: Some(Longitude::from_degrees("takeoff_longitude", 2.29448).unwrap()),
+            speed_m_s: Some(12),
+            course: Some(Course::try_new(270).unwrap()),
+            unknown: UnknownTlvs::NONE,
+        };
+        let mut out = [0u8; 128];
+        let n = beacon.encode(&mut out).unwrap();
+        assert_eq!(&out[..n], &expected[..]);
+        let decoded = FrenchRemoteId::decode(&expected).unwrap();
+        assert_eq!(decoded, FrenchRemoteId { unknown: UnknownTlvs { area: &expected }, ..beacon });
+        assert_eq!(decoded.french_id.unwrap().manufacturer(), b"XXX");
+        assert_eq!(decoded.french_id.unwrap().model(), b"FR1");
+        assert_eq!(decoded.latitude.unwrap().degrees(), 48.85837);
+        // The reference's 40-byte buffer: ours refuses before writing.
+        assert_eq!(beacon.encode(&mut out[..40]), Err(FrenchError::BufferTooSmall { needed: 90, have: 40 }));
+    }
+
+    /// Vectors B and C: the reference's rounding toward zero of negative
+    /// values, its low 16 bits of 70000, its omissions.
+    #[test]
+    fn reference_vectors_b_and_c() {
+        let b = hex("01 01 01 04 04 FF CC 51 FF 05 04 00 E6 BA 22 07 02 FF FB");
+        let decoded = FrenchRemoteId::decode(&b).unwrap();
+        assert_eq!(decoded.latitude.unwrap().raw(), reference_raw(-33.868820));
+        assert_eq!(decoded.latitude.unwrap().raw(), -3_386_881);
+        // Rounded to the nearest, −33.868820° is −3386882: the reference is one unit off.
+        assert_eq!(Latitude::from_degrees("latitude", -33.868820).unwrap().raw(), -3_386_882);
+        assert_eq!(decoded.longitude.unwrap().raw(), reference_raw(151.209296));
+        assert_eq!(
+            (decoded.altitude_m, decoded.height_m, decoded.speed_m_s, decoded.course),
+            (None, Some(-5), None, None)
+        );
+        let mut out = [0u8; 128];
+        let n = decoded.encode(&mut out).unwrap();
+        assert_eq!(&out[..n], &b[..]);
+
+        let mut c = hex("01 01 01 02 1E 46 52");
+        c.extend_from_slice(&[0; 28]);
+        c.extend_from_slice(&hex(
+            "03 00 04 04 00 00 00 00 05 04 00 00 00 00 06 02 FC 17 07 02 11 70 08 04 FF ED 29 79 09 04 FF FF FF FF 0A 01 FE 0B 02 00 00",
+        ));
+        assert_eq!(c.len(), 76);
+        let decoded = FrenchRemoteId::decode(&c).unwrap();
+        assert_eq!(decoded.french_id.unwrap().text(), b"FR");
+        assert_eq!(decoded.ansi_cta2063_id, Some(&b""[..]));
+        assert_eq!(decoded.altitude_m, Some(-1001));
+        assert_eq!(decoded.height_m, Some(0x1170)); // 70000's low 16 bits
+        assert_eq!(decoded.takeoff_latitude.unwrap().raw(), reference_raw(-12.345675));
+        assert_eq!(decoded.takeoff_longitude.unwrap().raw(), -1);
+        assert_eq!((decoded.speed_m_s, decoded.course.map(Course::degrees)), (Some(0xFE), Some(0)));
+        let n = decoded.encode(&mut out).unwrap();
+        assert_eq!(&out[..n], &c[..]);
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("04 04 00 89 54 41")),
+            Err(FrenchError::OutOfRange { field: "latitude", value: 9_000_001, min: -9_000_000, max: 9_000_000 })
+        );
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("09 04 FE EA A2 FF")),
+            Err(FrenchError::OutOfRange {
+                field: "takeoff_longitude",
+                value: -18_177_281,
+                min: -18_000_000,
+                max: 18_000_000
+            })
+        );
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("0B 02 01 68")),
+            Err(FrenchError::OutOfRange { field: "true_course", value: 360, min: 0, max: 359 })
+        );
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("06 01 00")),
+            Err(FrenchError::BadLength { field: "altitude", kind: 6, length: 1, expected: 2 })
+        );
+        assert_eq!(FrenchRemoteId::decode(&hex("01 01 02")), Err(FrenchError::UnsupportedVersion { version: 2 }));
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("0A 01 05 0A 01 06")),
+            Err(FrenchError::Duplicate { field: "horizontal_speed", kind: 10 })
+        );
+        assert_eq!(
+            FrenchRemoteId::decode(&hex("02 1E 41")),
+            Err(FrenchError::Truncated { kind: 2, needed: 30, have: 1 })
+        );
+        assert_eq!(FrenchRemoteId::decode(&hex("07")), Err(FrenchError::Truncated { kind: 7, needed: 1, have: 0 }));
+        assert!(Latitude::from_degrees("latitude", f64::NAN).is_err());
+        assert!(Longitude::from_degrees("longitude", 180.000_01).is_err());
+    }
+
+    #[test]
+    fn unknown_tlvs_are_kept_as_bytes() {
+        let tlvs = hex("01 01 01 20 03 AA BB CC 0A 01 07 FF 00");
+        let decoded = FrenchRemoteId::decode(&tlvs).unwrap();
+        let unknown: Vec<(u8, &[u8])> = decoded.unknown.iter().collect();
+        assert_eq!(unknown, [(0x20, &[0xAA, 0xBB, 0xCC][..]), (0xFF, &[][..])]);
+        let mut out = [0u8; 64];
+        let n = decoded.encode(&mut out).unwrap();
+        assert_eq!(&out[..n], &hex("01 01 01 0A 01 07 20 03 AA BB CC FF 00")[..]);
+    }
+
+    fn arb_beacon() -> impl Strategy<Value = (FrenchRemoteId<'static>, Vec<u8>)> {
+        (
+            (
+                proptest::option::of(Just(1u8)),
+                proptest::option::of(any::<[u8; 30]>()),
+                proptest::option::of(proptest::collection::vec(any::<u8>(), 0..=255)),
+            ),
+            (proptest::option::of(-MAX_LATITUDE..=MAX_LATITUDE), proptest::option::of(-MAX_LONGITUDE..=MAX_LONGITUDE)),
+            (proptest::option::of(any::<i16>()), proptest::option::of(any::<i16>())),
+            (proptest::option::of(-MAX_LATITUDE..=MAX_LATITUDE), proptest::option::of(-MAX_LONGITUDE..=MAX_LONGITUDE)),
+            (proptest::option::of(any::<u8>()), proptest::option::of(0u16..=MAX_COURSE)),
+        )
+            .prop_map(|((version, id, ansi), (lat, lon), (alt, height), (tlat, tlon), (speed, course))| {
+                let ansi: Option<&'static [u8]> = ansi.map(|a| &*Vec::leak(a));
+                let beacon = FrenchRemoteId {
+                    version,
+                    french_id: id.map(FrenchId),
+                    ansi_cta2063_id: ansi,
+                    latitude: lat.map(|v| Latitude::try_new("latitude", v).unwrap()),
+                    longitude: lon.map(|v| Longitude::try_new("longitude", v).unwrap()),
+                    altitude_m: alt,
+                    height_m: height,
+                    takeoff_latitude: tlat.map(|v| Latitude::try_new("takeoff_latitude", v).unwrap()),
+                    takeoff_longitude: tlon.map(|v| Longitude::try_new("takeoff_longitude", v).unwrap()),
+                    speed_m_s: speed,
+                    course: course.map(|v| Course::try_new(v).unwrap()),
+                    unknown: UnknownTlvs::NONE,
+                };
+                let mut out = std::vec![0u8; beacon.encoded_len()];
+                beacon.encode(&mut out).unwrap();
+                (beacon, out)
+            })
+    }
+
+    proptest! {
+        #[test]
+        fn encode_decode_round_trip((beacon, bytes) in arb_beacon()) {
+            let decoded = FrenchRemoteId::decode(&bytes).unwrap();
+            prop_assert_eq!(FrenchRemoteId { unknown: UnknownTlvs::NONE, ..decoded }, beacon);
+            prop_assert!(decoded.unknown.is_empty());
+            let mut again = std::vec![0u8; decoded.encoded_len()];
+            decoded.encode(&mut again).unwrap();
+            prop_assert_eq!(again, bytes);
+        }
+
+        #[test]
+        fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..300)) {
+            if let Ok(decoded) = FrenchRemoteId::decode(&bytes) {
+                let mut out = std::vec![0u8; decoded.encoded_len()];
+                let n = decoded.encode(&mut out).unwrap();
+                // Whatever decodes re-encodes to something that decodes the same.
+                let again = FrenchRemoteId::decode(&out[..n]).unwrap();
+                prop_assert_eq!(FrenchRemoteId { unknown: UnknownTlvs::NONE, ..again }, FrenchRemoteId { unknown: UnknownTlvs::NONE, ..decoded });
+            }
+        }
+
+        #[test]
+        fn degrees_round_to_the_nearest(raw in -MAX_LATITUDE..=MAX_LATITUDE) {
+            let degrees = f64::from(raw) / 1e5;
+            prop_assert_eq!(Latitude::from_degrees("latitude", degrees).unwrap().raw(), raw);
+        }
+    }
+}
