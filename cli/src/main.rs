@@ -69,7 +69,7 @@ enum Command {
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
     Capture {
-        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
+        /// The capture file (pcap or pcapng: radiotap/802.11, nRF Sniffer, BLE LL, HCI; or btsnoop: Android's HCI snoop log, `btmon -w`); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
         #[arg(required_unless_present = "interface")]
         file: Option<std::path::PathBuf>,
