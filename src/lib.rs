@@ -29,6 +29,9 @@ pub mod codec;
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub mod evaluation;
 pub mod receiving;
+#[cfg(feature = "trust")]
+#[cfg_attr(docsrs, doc(cfg(feature = "trust")))]
+pub mod live;
 #[cfg(feature = "study")]
 pub mod study;
 pub mod transport;

@@ -17,6 +17,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("evaluation", &["codec"]),
     ("trust", &["codec", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
+    ("live", &["receiving", "transport", "evaluation", "trust"]),
 ];
 
 fn src() -> PathBuf {
@@ -194,20 +195,23 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                 module.pop();
             }
             let code = strip_comments(&std::fs::read_to_string(&file).unwrap());
-            // Inline modules (`mod tests {`, closed by a `}` at the same indentation) deepen `super::`.
-            let mut inline: Vec<usize> = Vec::new();
+            // Inline modules (`mod tests {`, closed by a `}` at the same indentation) deepen `super::`;
+            // a `#[cfg(test)]` one is test code, whose imports are not the architecture's.
+            let mut inline: Vec<(usize, bool)> = Vec::new();
+            let mut after_cfg_test = false;
             for (index, line) in code.lines().enumerate() {
                 let indent = line.len() - line.trim_start().len();
-                if inline.last() == Some(&indent) && line.trim() == "}" {
+                if inline.last().map(|(i, _)| *i) == Some(indent) && line.trim() == "}" {
                     inline.pop();
                 }
+                let in_test = inline.iter().any(|(_, test)| *test);
                 let here = |to: &'static str| Edge {
                     file: format!("src/{}", relative.display()),
                     line: index + 1,
                     to,
                     text: line.trim().to_string(),
                 };
-                for (at, _) in line.match_indices("crate::") {
+                for (at, _) in line.match_indices("crate::").filter(|_| !in_test) {
                     // `$crate::` in a macro is the crate too; `ridx_crate::` would not be.
                     let before = line[..at].chars().next_back();
                     if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
@@ -217,7 +221,7 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                         edges.push(here(root.layer_of(&head)));
                     }
                 }
-                for (at, _) in line.match_indices("super::") {
+                for (at, _) in line.match_indices("super::").filter(|_| !in_test) {
                     let before = line[..at].chars().next_back();
                     if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
                         continue; // the second `super::` of a chain
@@ -244,7 +248,10 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                 }
                 let is_inline_mod = item.starts_with("mod ") && item.ends_with('{');
                 if is_inline_mod {
-                    inline.push(indent);
+                    inline.push((indent, after_cfg_test));
+                }
+                if !line.trim().is_empty() {
+                    after_cfg_test = line.trim() == "#[cfg(test)]";
                 }
             }
         }

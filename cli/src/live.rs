@@ -1,5 +1,5 @@
 //! The live outputs of `ridx capture --aircraft --follow`, `--interface`
-//! and `ridx fuse`: the events of [`ridx::receiving::Live`] as JSON lines,
+//! and `ridx fuse`: the events of [`ridx::live::Live`] as JSON lines,
 //! or, on a terminal, a table of the aircraft redrawn as they change.
 
 use std::collections::VecDeque;
@@ -7,7 +7,7 @@ use std::io::{self, Write};
 use std::time::{Duration, Instant};
 
 use ridx::evaluation::{Policy, Profile};
-use ridx::receiving::live::{ConflictConfig, Live, LiveConfig, LiveEvent};
+use ridx::live::{ConflictConfig, Live, LiveConfig, LiveEvent};
 
 /// `--profile NAME` for `--conflicts`.
 pub fn profile_from_name(name: &str) -> Result<Profile, String> {

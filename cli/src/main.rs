@@ -438,7 +438,7 @@ fn capture_live(
     mut reader: Box<dyn cli::input::FrameSource>,
     json: bool,
     trust: ridx::trust::Trust,
-    config: ridx::receiving::LiveConfig,
+    config: ridx::live::LiveConfig,
 ) -> ExitCode {
     use std::io::IsTerminal;
 
@@ -446,7 +446,7 @@ fn capture_live(
     let table = !json && stdout.is_terminal();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut output = cli::live::EventOutput::new(table, !cli::input::stdout_is_regular_file());
-    let mut live = ridx::receiving::Live::new(config, trust);
+    let mut live = ridx::live::Live::new(config, trust);
     let mut events = Vec::new();
     let mut last_time = 0.0;
     let (mut errors, mut failed) = (0u64, false);

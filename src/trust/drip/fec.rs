@@ -23,7 +23,7 @@
 use alloc::vec::Vec;
 
 use super::DripError;
-use crate::transport::MESSAGE_SIZE;
+use crate::MESSAGE_SIZE;
 
 /// Octets of a page's Authentication Payload.
 pub const PAYLOAD_LEN: usize = 23;

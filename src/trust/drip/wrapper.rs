@@ -15,7 +15,7 @@ use ed25519_dalek::{SigningKey, VerifyingKey};
 
 use super::evidence::{self, SignedEvidence};
 use super::{DET_LEN, DripError, SAM_DRIP_WRAPPER};
-use crate::transport::MESSAGE_SIZE;
+use crate::MESSAGE_SIZE;
 
 /// Most messages a Wrapper holds.
 pub const MAX_WRAPPED: usize = 4;

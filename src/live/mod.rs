@@ -282,7 +282,7 @@ struct PairState {
 /// A live receiver (module docs).
 ///
 /// ```
-/// use ridx::receiving::live::{Live, LiveConfig, LiveEvent};
+/// use ridx::live::{Live, LiveConfig, LiveEvent};
 /// use ridx::transport::{BlePhy, ble};
 /// use ridx::{Location, Message};
 ///
