@@ -15,9 +15,8 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("transport", &[]),
     ("receiving", &["codec", "transport"]),
     ("evaluation", &["codec"]),
-    ("trust", &["codec", "receiving", "evaluation"]),
+    ("trust", &["codec", "transport", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
-    ("live", &["receiving", "transport", "evaluation", "trust"]),
 ];
 
 fn src() -> PathBuf {

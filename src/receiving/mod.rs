@@ -2,6 +2,9 @@
 //! `alloc`) files every decoded message under its transmitter and aircraft;
 //! the capture reader (feature `capture`) walks pcap and pcapng files.
 //!
+//! The live receiver that turns frames into events and conflict alerts sits
+//! a layer up, beside the trust checks it runs: `ridx::trust::live`.
+//!
 //! Both are also reachable at the crate root (`ridx::tracker`, `ridx::capture`).
 
 #[cfg(feature = "capture")]
