@@ -21,29 +21,39 @@ struct Row {
     reserved: bool,
 }
 
-/// A deliberately tiny CSV reader: the table never quotes or escapes.
+/// A row as the `csv` crate reads it (cells trimmed; the columns this test
+/// does not use are left out).
+#[derive(serde::Deserialize)]
+struct Record {
+    message: String,
+    field: String,
+    byte: usize,
+    bit: usize,
+    width: usize,
+    repr: String,
+    reserved: String,
+}
+
 fn rows() -> Vec<Row> {
-    let mut lines = CSV.lines();
-    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(CSV.as_bytes());
+    let header: Vec<String> = reader.headers().expect("header").iter().map(String::from).collect();
     assert_eq!(header, COLUMNS);
-    lines
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let c: Vec<&str> = l.split(',').collect();
-            assert_eq!(c.len(), COLUMNS.len(), "row {l:?}");
-            assert!(!l.contains('"'), "the hand CSV reader does not unquote: {l:?}");
-            let num = |s: &str| s.parse::<usize>().unwrap_or_else(|_| panic!("{s:?} in {l:?}"));
+    reader
+        .deserialize()
+        .enumerate()
+        .map(|(i, record)| {
+            let r: Record = record.unwrap_or_else(|e| panic!("line {}: {e}", i + 2));
             Row {
-                message: c[0].into(),
-                field: c[1].into(),
-                byte: num(c[2]),
-                bit: num(c[3]),
-                width: num(c[4]),
-                repr: c[5].into(),
-                reserved: match c[10] {
+                message: r.message,
+                field: r.field,
+                byte: r.byte,
+                bit: r.bit,
+                width: r.width,
+                repr: r.repr,
+                reserved: match r.reserved.as_str() {
                     "yes" => true,
                     "no" => false,
-                    other => panic!("reserved must be yes/no, got {other:?}"),
+                    other => panic!("line {}: reserved must be yes/no, got {other:?}", i + 2),
                 },
             }
         })

@@ -22,7 +22,7 @@
 
 mod common;
 
-use common::{fields_of, raw};
+use common::{fields_of, raw, table};
 use deku::ctx::{Endian, Order};
 use deku::prelude::*;
 use proptest::prelude::*;
@@ -808,6 +808,10 @@ proptest! {
         match (&ours, &model) {
             (Ok(m), Ok(w)) => {
                 prop_assert_eq!(fields_of(m), w.fields());
+                // The third model: spec/fields.csv read with bitvec.
+                if let Some(read) = table::fields(&bytes) {
+                    prop_assert_eq!(read, table::owned(w.fields()));
+                }
                 prop_assert_eq!(w.to_bytes().unwrap(), bytes.to_vec(), "the model writes what it read");
             }
             (Err(DecodeError::OutOfRange { field, .. }), Err(DekuError::Assertion(_))) => {
@@ -934,6 +938,31 @@ proptest! {
         };
         prop_assert_eq!(pack.encode().as_bytes().to_vec(), as_held.to_bytes().unwrap());
     }
+}
+
+/// On every reference vector the three models of the wire read the same
+/// fields: the codec, deku, and `spec/fields.csv` read with bitvec.
+#[test]
+fn codec_deku_and_table_agree_on_every_reference_vector() {
+    let vectors = table::reference_messages();
+    assert_eq!(vectors.len(), 1080);
+    let mut refused = 0;
+    for bytes in &vectors {
+        let context = ridx::json::hex(bytes);
+        let (codec, deku) = match (Message::decode(bytes), Wire::read(bytes)) {
+            (Ok(m), Ok(w)) => (fields_of(&m), w.fields()),
+            // Page 0 beyond its limits: both refuse it.
+            (Err(DecodeError::OutOfRange { .. }), Err(DekuError::Assertion(_))) => {
+                refused += 1;
+                continue;
+            }
+            (codec, deku) => panic!("{context}: codec {codec:?}, deku {deku:?}"),
+        };
+        assert_eq!(codec, deku, "{context}: codec and deku");
+        let read = table::fields(bytes).unwrap_or_else(|| panic!("{context}: no table"));
+        assert_eq!(read, table::owned(deku), "{context}: the table and deku");
+    }
+    assert!(refused < 100, "{refused} refused: most vectors are valid messages");
 }
 
 #[test]

@@ -7,89 +7,23 @@
 //!   into a valid base message changes that field, and only that field, of
 //!   the decoded value, and re-encoding gives the same bytes;
 //! - the `scale`, `offset` and `invalid` columns agree with the typed
-//!   accessors and the JSON view.
+//!   accessors and the JSON view;
+//! - the table read as a model of the wire (`common::table`: each field
+//!   straight from the bytes with `bitvec`, its physical value from `scale`
+//!   and `offset`) gives what the codec decodes, on every reference vector
+//!   and on random messages (`tests/oracle.rs` holds it to deku as well).
 
 mod common;
 
+use bitvec::prelude::*;
+use common::table::{self, PACK_FIELDS_CSV, Row, by_flag, companion, parse, row_named, rows, rows_of};
 use common::{fields_of, raw};
+use proptest::prelude::*;
 use ridx::wire::FieldSpec;
 use ridx::{DecodeError, Message, MessageType};
 
-const FIELDS_CSV: &str = include_str!("../spec/fields.csv");
-const PACK_FIELDS_CSV: &str = include_str!("../spec/pack_fields.csv");
-const HEADER: &str = "message,field,byte,bit,width,repr,scale,offset,unit,invalid,reserved";
-
 const MESSAGES: [&str; 7] =
     ["basic_id", "location", "authentication_page_0", "authentication_page_n", "self_id", "system", "operator_id"];
-
-#[derive(Debug, Clone)]
-struct Row {
-    message: String,
-    field: String,
-    byte: usize,
-    bit: u8,
-    width: u16,
-    repr: String,
-    scale: String,
-    offset: String,
-    unit: String,
-    invalid: Option<u64>,
-    reserved: bool,
-}
-
-impl Row {
-    /// First bit of the field in the message, counting bit 0 of byte 0 as 0
-    /// (LSB-first in each byte, bytes in wire order: a little-endian integer's
-    /// bit j is then bit `start + j`).
-    fn start(&self) -> usize {
-        self.byte * 8 + self.bit as usize
-    }
-
-    fn bits(&self) -> std::ops::Range<usize> {
-        self.start()..self.start() + self.width as usize
-    }
-}
-
-/// A hand parser for the tables: no quoting, no commas inside cells.
-fn parse(text: &str) -> Vec<Row> {
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    assert_eq!(lines.next().map(str::trim), Some(HEADER), "header row");
-    lines
-        .enumerate()
-        .map(|(i, line)| {
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            assert_eq!(cells.len(), 11, "line {}: {line:?} has {} cells", i + 2, cells.len());
-            let int = |s: &str, what: &str| -> u64 {
-                s.parse().unwrap_or_else(|_| panic!("line {}: {what} {s:?} is not an integer", i + 2))
-            };
-            Row {
-                message: cells[0].into(),
-                field: cells[1].into(),
-                byte: int(cells[2], "byte") as usize,
-                bit: int(cells[3], "bit") as u8,
-                width: int(cells[4], "width") as u16,
-                repr: cells[5].into(),
-                scale: cells[6].into(),
-                offset: cells[7].into(),
-                unit: cells[8].into(),
-                invalid: (!cells[9].is_empty()).then(|| int(cells[9], "invalid")),
-                reserved: match cells[10] {
-                    "true" => true,
-                    "false" => false,
-                    other => panic!("line {}: reserved {other:?} is not true/false", i + 2),
-                },
-            }
-        })
-        .collect()
-}
-
-fn rows() -> Vec<Row> {
-    parse(FIELDS_CSV)
-}
-
-fn rows_of(message: &str) -> Vec<Row> {
-    rows().into_iter().filter(|r| r.message == message).collect()
-}
 
 fn code_table(message: &str) -> &'static [FieldSpec] {
     match message {
@@ -116,22 +50,10 @@ fn type_code(message: &str) -> u8 {
     }
 }
 
-fn get_bit(b: &[u8], i: usize) -> bool {
-    b[i / 8] >> (i % 8) & 1 == 1
-}
-
-fn set_bit(b: &mut [u8], i: usize, on: bool) {
-    if on {
-        b[i / 8] |= 1 << (i % 8);
-    } else {
-        b[i / 8] &= !(1 << (i % 8));
-    }
-}
-
 /// Writes `value` (bit j → bit `start + j`) into the field, overwriting it.
 fn write(b: &mut [u8; 25], row: &Row, value: impl Fn(usize) -> bool) {
-    for (j, i) in row.bits().enumerate() {
-        set_bit(b, i, value(j));
+    for (j, mut bit) in b.view_bits_mut::<Lsb0>()[row.bits()].iter_mut().enumerate() {
+        *bit = value(j);
     }
 }
 
@@ -139,23 +61,10 @@ fn write_int(b: &mut [u8; 25], row: &Row, value: u64) {
     write(b, row, |j| value >> j & 1 == 1);
 }
 
-fn row_named<'a>(rows: &'a [Row], name: &str) -> &'a Row {
-    rows.iter().find(|r| r.field == name).unwrap_or_else(|| panic!("no row {name}"))
-}
-
 /// The field's raw value read from the bytes by the table alone, formatted
 /// as `fields_of` formats the typed value: the independent expectation.
 fn expected(b: &[u8; 25], row: &Row) -> String {
-    if row.repr == "bytes" {
-        assert!(row.bit == 0 && row.width.is_multiple_of(8));
-        return raw(&b[row.byte..row.byte + row.width as usize / 8]);
-    }
-    let value: u64 = row.bits().enumerate().map(|(j, i)| (get_bit(b, i) as u64) << j).sum();
-    match row.repr.as_str() {
-        "i8" => raw(value as u8 as i8),
-        "i32le" => raw(value as u32 as i32),
-        _ => raw(value),
-    }
+    table::read(b, row).text()
 }
 
 /// A valid base message for `message`: zero bytes with the type nibble set,
@@ -373,22 +282,6 @@ fn layout_selectors() {
     }
 }
 
-/// A row given as `a|b`: the value for flag 0 and for flag 1 (the companion
-/// flag of `direction` is `ew_direction`, of `speed_horizontal` `speed_mult`).
-fn by_flag(cell: &str, flag: bool) -> f64 {
-    let parts: Vec<&str> = cell.split('|').collect();
-    let part = if flag { parts[parts.len() - 1] } else { parts[0] };
-    part.parse().unwrap_or_else(|_| panic!("{cell:?} is not a number"))
-}
-
-fn companion(message: &str, field: &str) -> Option<&'static str> {
-    match (message, field) {
-        ("location", "direction") => Some("ew_direction"),
-        ("location", "speed_horizontal") => Some("speed_mult"),
-        _ => None,
-    }
-}
-
 /// The physical value of a field as the typed accessors give it (the
 /// sentinel included where the reference includes it), or `None` where ridx
 /// has no value (a sentinel, an unassigned class).
@@ -563,4 +456,78 @@ fn pack_header_table() {
     assert_eq!(spec("msg_pack_size"), (ridx::pack::field::MSG_PACK_SIZE, 0, 8));
     assert_eq!(ridx::pack::field::HEADER, 0);
     assert_eq!(ridx::pack::field::MESSAGES, 3, "the messages follow the header");
+}
+
+/// The table's reading of `bytes` against the codec's: the same table, the
+/// same raw value in every field, and every physical value the table defines
+/// (raw · scale + offset) equal to the typed accessor's, or the row's sentinel
+/// where the accessor has no value. `Err` says where they differ.
+fn table_agrees_with_codec(bytes: &[u8; 25]) -> Result<usize, String> {
+    let context = ridx::json::hex(bytes);
+    let m = match decode(bytes) {
+        Ok(m) => m,
+        // The only refusal of a standard message: page 0's limits (checked by
+        // the walks and by tests/oracle.rs against deku).
+        Err(DecodeError::OutOfRange { field: "last_page_index" | "length", .. }) => return Ok(0),
+        Err(e) => return Err(format!("{context}: {e}")),
+    };
+    let Some(read) = table::fields(bytes) else {
+        return match m {
+            Message::Reserved(_) => Ok(0),
+            other => Err(format!("{context}: the table has no row for {other:?}")),
+        };
+    };
+    if matches!(m, Message::Extension(_)) {
+        return Ok(0); // spec/extension_fields.csv, tests/extension_spec.rs
+    }
+    let decoded = table::owned(fields_of(&m));
+    if read != decoded {
+        return Err(format!("{context}: table {read:?}\n codec {decoded:?}"));
+    }
+    let mut checked = 0;
+    for row in rows_of(read.0).iter().filter(|r| !r.scale.is_empty()) {
+        match physical(&row.field, &m) {
+            Some(actual) => {
+                let expected = table::physical(bytes, row);
+                let tolerance = if row.unit == "deg" && row.scale == "1e-7" { 1e-12 } else { 1e-6 };
+                if (actual - expected).abs() > tolerance * expected.abs().max(1.0) {
+                    return Err(format!("{context}: {}: codec {actual}, table {expected}", row.field));
+                }
+            }
+            None => {
+                let raw = table::read(bytes, row).integer() as u64;
+                if Some(raw) != row.invalid {
+                    return Err(format!("{context}: {}: no value, but raw {raw} is not the sentinel", row.field));
+                }
+            }
+        }
+        checked += 1;
+    }
+    Ok(checked)
+}
+
+#[test]
+fn the_table_reads_every_reference_vector_as_the_codec_does() {
+    let vectors = table::reference_messages();
+    assert_eq!(vectors.len(), 1080, "180 vectors of each of the six types");
+    let mut physical_values = 0;
+    for bytes in &vectors {
+        physical_values += table_agrees_with_codec(bytes).unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(physical_values > 2000, "{physical_values}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn the_table_reads_random_messages_as_the_codec_does(
+        mut bytes in proptest::array::uniform25(any::<u8>()),
+        message_type in 0u8..6,
+    ) {
+        bytes[0] = (message_type << 4) | (bytes[0] & 0x0F);
+        if let Err(e) = table_agrees_with_codec(&bytes) {
+            prop_assert!(false, "{}", e);
+        }
+    }
 }

@@ -5,6 +5,7 @@
 #![allow(dead_code)] // each test crate uses a part
 
 pub mod c_fields;
+pub mod table;
 
 use ridx::Message;
 use std::fmt::Debug;
