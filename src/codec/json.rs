@@ -1,3 +1,5 @@
+// Why one file of ~830 lines: the JSON view of every message side by side, one struct per message
+// over shared helpers and one tagged enum, so a reader compares the shapes; the unit tests are short.
 //! JSON views of the messages (feature `serde`).
 //!
 //! Field names are the reference C struct names in snake_case; every object

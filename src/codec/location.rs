@@ -1,3 +1,5 @@
+// Why one file of ~840 lines: one message per file (STYLE.md), and the Location is the one with
+// seven physical fields; about 590 lines are its code and offset table, the rest its unit tests.
 //! Location/Vector message (type 0x1): where the aircraft is and how it moves.
 //!
 //! | byte | bits | field |

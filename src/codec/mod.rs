@@ -1,6 +1,13 @@
 //! The codec: the wire helpers, the scaling rules and spec enums, one file per
 //! message type, the message pack and the uNMAC extension.
 //!
+//! What lives where: one file per message (`basic_id`, `location`, `auth`,
+//! `self_id`, `system`, `operator_id`), the dispatch over them (`message`),
+//! the pack (`pack`), the extension (`extension/`, a folder by parts), the
+//! physical newtypes (`units/`, a file per kind of value), the enumerations
+//! (`enums`), the bit helpers and field tables (`wire`), the errors (`error`)
+//! and the JSON views (`json`, feature `serde`).
+//!
 //! Every module here is also reachable at the crate root (`ridx::location`,
 //! `ridx::pack`, …), and so are the types a user starts from.
 

@@ -1,3 +1,5 @@
+// Why one file of ~910 lines: one format per file (STYLE.md): the message pack, read into a value
+// or in place (`PackView`) by the same rules; about 680 lines of code, the rest its unit tests.
 //! Message Pack (type 0xF): up to 9 messages in one frame.
 //!
 //! | byte | field |

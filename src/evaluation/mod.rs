@@ -1,5 +1,10 @@
 //! uNMAC: pairwise separation radii for drones from Remote ID information.
 //!
+//! What lives where: the inputs (`state`, `params`, `messages` from decoded
+//! messages, `overrides` from a receiver's policy), the radius of a pair
+//! (`radius`), tracks over time (`encounter`), a whole fleet (`scan`), the
+//! paper's densities (`distributions`) and the map projection (`projection`).
+//!
 //! Implements the uNMAC volume of Vinogradov & Pollin, "Reducing safe UAV
 //! separation distances with U2U communication and new Remote ID formats",
 //! with the readings fixed in `spec/unmac.md`:

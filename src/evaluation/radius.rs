@@ -1,3 +1,5 @@
+// Why one file of ~810 lines: the radius of one pair under each profile is one formula read in one
+// place; about 460 lines of code, the rest its unit tests and the strategies `scan.rs` reuses.
 //! The pair radius of every profile, with its breakdown.
 //!
 //! `r = airframe + localization + mobility`, term by term as in the table of

@@ -2,6 +2,8 @@
 //! the wire, every pair's verdicts for every profile and Δt, and the rates
 //! per flight hour — `spec/study.md` states the model and every reading.
 //!
+//! What lives where (one file each, `pairs/` a folder by stage):
+//!
 //! - [`model`]: the trajectory model of NOTES.md §4 and its seeded streams.
 //! - [`wire`]: each aircraft's Location and Candidate extension, encoded and
 //!   decoded with the codec; the two error readings ([`ErrorModel`]).

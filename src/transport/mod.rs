@@ -28,7 +28,7 @@
 //!
 //! | file | what it parses | pcap link type |
 //! |---|---|---|
-//! | [`ble`] | BLE link-layer packet from the Access Address; CRC-24; builders | — |
+//! | [`ble`] (a folder: packet, legacy, extended, CRC) | BLE link-layer packet from the Access Address; CRC-24; builders | — |
 //! | [`wifi`] | 802.11 beacon / NAN SDF / NAN sync beacon; builders | 105 (plain 802.11) |
 //! | [`radiotap`] | the radiotap header in front of an 802.11 frame | 127 |
 //! | [`sniffer`] | BLE pseudo-headers: nRF Sniffer, LE_LL_WITH_PHDR, LE_LL | 272, 256, 251 |

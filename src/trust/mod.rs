@@ -1,6 +1,10 @@
 //! Trust: a verdict per aircraft and per transmitter, from the tracker's
 //! history, and the evaluator's inputs it justifies (feature `trust`).
 //!
+//! What lives where: the verdicts and their checks here, the identity checks
+//! (`identity`), the physical-plausibility checks (`physics`) and the DRIP
+//! signature check (`drip`, feature `drip`).
+//!
 //! Standard Remote ID is unauthenticated: a five-dollar board can broadcast
 //! aircraft that are not there, and a faulty or hostile transmitter can
 //! claim σ = 1 cm, a 10 cm airframe and Δt = 1 ms. [`Trust::assess`] judges
