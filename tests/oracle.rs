@@ -21,6 +21,9 @@
 //! one an ordinary Self-ID (Self-ID carriage) or refused (native carriage).
 
 mod common;
+// The spec tables read with csv and bitvec (only these two tests use them).
+#[path = "common/table.rs"]
+mod table;
 
 use common::{fields_of, raw};
 use deku::ctx::{Endian, Order};

@@ -14,13 +14,16 @@
 //!   and on random messages (`tests/oracle.rs` holds it to deku as well).
 
 mod common;
+// The spec tables read with csv and bitvec (only these two tests use them).
+#[path = "common/table.rs"]
+mod table;
 
 use bitvec::prelude::*;
-use common::table::{self, PACK_FIELDS_CSV, Row, by_flag, companion, parse, row_named, rows, rows_of};
 use common::{fields_of, raw};
 use proptest::prelude::*;
 use ridx::wire::FieldSpec;
 use ridx::{DecodeError, Message, MessageType};
+use table::{PACK_FIELDS_CSV, Row, by_flag, companion, parse, row_named, rows, rows_of};
 
 const MESSAGES: [&str; 7] =
     ["basic_id", "location", "authentication_page_0", "authentication_page_n", "self_id", "system", "operator_id"];

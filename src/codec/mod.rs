@@ -1,5 +1,7 @@
 //! The codec: the wire helpers, the scaling rules and spec enums, one file per
-//! message type, the message pack and the uNMAC extension.
+//! message type, the message pack and the uNMAC extension; and the two
+//! broadcasts that are not F3411 but that a receiver hears beside it: the
+//! French beacon's TLVs ([`french`]).
 //!
 //! What lives where: one file per message (`basic_id`, `location`, `auth`,
 //! `self_id`, `system`, `operator_id`), the dispatch over them (`message`),
@@ -16,9 +18,11 @@ mod macros;
 
 pub mod auth;
 pub mod basic_id;
+
 pub mod enums;
 pub mod error;
 pub mod extension;
+pub mod french;
 #[cfg(feature = "serde")]
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub mod json;

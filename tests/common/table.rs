@@ -10,9 +10,11 @@
 //! (`tests/oracle.rs`): nothing here knows a message but through the table,
 //! so a wrong row makes the models disagree.
 
+#![allow(dead_code)] // tests/spec_table.rs and tests/oracle.rs each use a part
+
 use bitvec::prelude::*;
 
-use super::raw;
+use crate::common::raw;
 
 pub const FIELDS_CSV: &str = include_str!("../../spec/fields.csv");
 pub const PACK_FIELDS_CSV: &str = include_str!("../../spec/pack_fields.csv");

@@ -1,7 +1,7 @@
 //! The random inputs (proptest strategies), the properties that hold the codec to the
 //! model, and the tests on known bytes.
 
-use super::common::table;
+use super::table;
 use super::*;
 use proptest::prelude::*;
 use ridx::pack::{MessagePack, PackEntry, PackMode, PackNotice};
