@@ -3,6 +3,13 @@
 //! broadcasts that are not F3411 but that a receiver hears beside it: the
 //! French beacon's TLVs ([`french`]).
 //!
+//! What lives where: one file per message (`basic_id`, `location`, `auth`,
+//! `self_id`, `system`, `operator_id`), the dispatch over them (`message`),
+//! the pack (`pack`), the extension (`extension/`, a folder by parts), the
+//! physical newtypes (`units/`, a file per kind of value), the enumerations
+//! (`enums`), the bit helpers and field tables (`wire`), the errors (`error`)
+//! and the JSON views (`json`, feature `serde`).
+//!
 //! Every module here is also reachable at the crate root (`ridx::location`,
 //! `ridx::pack`, …), and so are the types a user starts from.
 
