@@ -307,7 +307,9 @@ impl Trust {
     /// trusted) the claims of an aircraft with compliance findings: a
     /// receiver policy, not a verdict.
     pub fn refusing_noncompliant(self, refuse: bool) -> Self {
-        Trust { refuse_noncompliant: refuse, ..self }
+        let mut trust = self;
+        trust.refuse_noncompliant = refuse;
+        trust
     }
 
     /// The trusted keys.
