@@ -99,6 +99,9 @@ pub enum Check {
     TimestampFarFromReceiveTime,
     /// The System message's timestamp sits far from the (absolute) receive time.
     SystemTimestampFar,
+    /// A DRIP signature that does not verify over pages that may belong to
+    /// two messages (a lost page 0, an injected page): a reception fault, a note.
+    SignatureOverMixedPages,
 }
 
 impl Check {
@@ -129,6 +132,7 @@ impl Check {
             Check::BroadcastFrozen => "broadcast_frozen",
             Check::TimestampFarFromReceiveTime => "timestamp_far_from_receive_time",
             Check::SystemTimestampFar => "system_timestamp_far",
+            Check::SignatureOverMixedPages => "signature_over_mixed_pages",
         }
     }
 }
@@ -405,6 +409,18 @@ impl Trust {
                     address: None,
                 });
                 covers_claims
+            }
+            Some(drip::AuthCheck::MixedPages { time }) => {
+                findings.push(Finding {
+                    check: Check::SignatureOverMixedPages,
+                    severity: Severity::Note,
+                    value: 0.0,
+                    limit: 1.0,
+                    count: 1,
+                    time,
+                    address: None,
+                });
+                false
             }
             Some(drip::AuthCheck::Invalid { time }) => {
                 findings.push(Finding {
