@@ -3,7 +3,14 @@
 //! validity windows, both readings where the RFC's text and example
 //! disagree, every bit flip refused, and page assembly through the tracker.
 
+#[path = "common/spoof_corpus.rs"]
+mod spoof_corpus;
+
 use proptest::prelude::*;
+use ridx::Message;
+use ridx::evaluation::TrustLevel;
+use ridx::tracker::{Aircraft, Provenance, Tracker};
+use ridx::transport::{RemoteIdFrame, Transport};
 use ridx::trust::drip::det;
 use ridx::trust::drip::fec;
 use ridx::trust::drip::link::{self, Link};
@@ -11,6 +18,7 @@ use ridx::trust::drip::manifest::{self, CurrentHashCoverage, Manifest};
 use ridx::trust::drip::{
     self, Clocks, DripError, Epoch, Frame, PublicKey, SigningKey, TrustedKeys, WindowFault, Wrapper, frame, window,
 };
+use ridx::trust::{Severity, Trust};
 use std::collections::BTreeMap;
 
 /// The sections of `tests/data/drip/rfc9575_appendix_b.txt`.
@@ -334,4 +342,220 @@ proptest! {
             prop_assert!(!verifies || j.data == original);
         }
     }
+}
+
+/// Sends 25-octet messages one per BLE 4 advertisement from one address,
+/// each type with its own counter (`ODID_msg_counter_t`), 20 ms apart.
+struct Legacy {
+    tracker: Tracker,
+    counters: [u8; 16],
+    address: [u8; 6],
+    time: f64,
+}
+
+impl Legacy {
+    fn new(start: f64) -> Self {
+        Legacy { tracker: Tracker::new(), counters: [0; 16], address: [0xC5, 1, 2, 3, 4, 5], time: start }
+    }
+
+    fn send(&mut self, message: &[u8; 25]) {
+        let slot = usize::from(message[0] >> 4);
+        self.counters[slot] = self.counters[slot].wrapping_add(1);
+        self.send_with_counter(message, self.counters[slot]);
+    }
+
+    fn send_with_counter(&mut self, message: &[u8; 25], counter: u8) {
+        let frame = RemoteIdFrame {
+            transport: Transport::BleLegacy,
+            address: self.address,
+            counter,
+            payload: message,
+            phy: None,
+            crc_ok: None,
+        };
+        self.tracker.receive_frame(self.time, &frame);
+        self.time += 0.02;
+    }
+
+    fn aircraft(&self) -> &Aircraft {
+        self.tracker.aircraft().next().unwrap()
+    }
+}
+
+fn rfc_trust() -> Trust {
+    Trust::with_keys(TrustedKeys::parse(&format!("{} {}", hex(&rfc_det()), hex(&rfc_hi()))).unwrap())
+}
+
+fn reasons(trust: &Trust, aircraft: &Aircraft) -> Vec<&'static str> {
+    trust.assess(aircraft).findings.iter().map(|f| f.check.as_str()).collect()
+}
+
+/// RFC 9575 Appendix B's schedule over Bluetooth 4: every second the ASTM
+/// messages, the whole Manifest as a burst, and one page of the Link (the
+/// first 8 seconds) or of the Wrapper (the next 8). Every message
+/// assembles; none is ever called forged.
+#[test]
+fn rfc_schedule_wrapper_and_manifest_interleaved_both_assemble() {
+    let trust = rfc_trust();
+    let mut air = Legacy::new(1000.0);
+    let (manifest, link, wrapper) = (pages("manifest"), pages("link"), pages("wrapper"));
+    for second in 0..16u32 {
+        air.time = 1000.0 + f64::from(second);
+        for i in 0..8 {
+            air.send(&message(i));
+        }
+        for page in &manifest {
+            air.send(page);
+        }
+        let slow = if second < 8 { link[second as usize] } else { wrapper[second as usize - 8] };
+        air.send(&slow);
+        let assessment = trust.assess(air.aircraft());
+        assert_ne!(assessment.verdict, TrustLevel::Spoofed, "second {second}: {:?}", assessment.findings);
+        assert!(!reasons(&trust, air.aircraft()).contains(&"signature_invalid"));
+    }
+    let joined: Vec<Vec<u8>> =
+        air.aircraft().authentications().iter().filter_map(|a| fec::join(&a.pages).ok()).map(|j| j.data).collect();
+    for name in ["link", "wrapper", "manifest"] {
+        assert!(joined.contains(&self::joined(name).data), "{name} assembled");
+    }
+    // Both signatures verify; the example's 365-day window keeps it from
+    // authenticating (and its VNB is not read as the text requires).
+    assert!(matches!(
+        drip::check(air.aircraft(), trust.keys()),
+        Some(drip::AuthCheck::Valid { covers_claims: false, .. })
+    ));
+    assert!(reasons(&trust, air.aircraft()).contains(&"signature_valid"));
+}
+
+#[test]
+fn rfc_wrapper_with_a_page_lost_is_rebuilt_and_verifies() {
+    let trust = rfc_trust();
+    for lost in 0..8 {
+        let mut air = Legacy::new(1000.0);
+        for (n, page) in pages("wrapper").iter().enumerate() {
+            if n != lost {
+                air.send(page);
+            }
+        }
+        if lost == 0 {
+            // Without page 0 nothing says where a message starts.
+            assert_eq!(drip::check(air.aircraft(), trust.keys()), None);
+        } else {
+            assert!(matches!(drip::check(air.aircraft(), trust.keys()), Some(drip::AuthCheck::Valid { .. })), "{lost}");
+        }
+    }
+}
+
+/// The RFC's Wrapper with its signature changed and its FEC page made to
+/// match: a forgery, even with its pages heard seconds apart among others.
+#[test]
+fn a_complete_consistent_forgery_is_spoofed() {
+    let trust = rfc_trust();
+    let mut data = joined("wrapper").data;
+    *data.last_mut().unwrap() ^= 1;
+    let forged = fec::paginate(5, joined("wrapper").timestamp, &data, true).unwrap();
+    let mut air = Legacy::new(1000.0);
+    for (second, page) in forged.iter().enumerate() {
+        air.time = 1000.0 + second as f64;
+        air.send(&message(1));
+        air.send(page);
+    }
+    let all = air.aircraft().authentications();
+    assert!(all.iter().any(|a| a.provenance == Provenance::Parity && a.together));
+    assert_eq!(trust.assess(air.aircraft()).verdict, TrustLevel::Spoofed);
+    // The same pages in one burst: spoofed too.
+    let mut air = Legacy::new(1000.0);
+    for page in &forged {
+        air.send(page);
+    }
+    assert_eq!(trust.assess(air.aircraft()).verdict, TrustLevel::Spoofed);
+}
+
+/// An honest signer (the spoof corpus's key, a Wrapper over Location and
+/// extension every second as one burst of pages, no FEC) heard with one
+/// page lost, with page 0 lost (its pages would splice onto the previous
+/// Wrapper's page 0), and with a page injected by someone else from its
+/// address: never `spoofed`, and `authenticated` again once a whole
+/// Wrapper is heard.
+#[test]
+fn an_honest_signer_with_lost_or_injected_pages_is_never_spoofed() {
+    use spoof_corpus::{HONEST, START_UNIX_S, basic_id, drip_pages, honest_track, second, serial, trusted_keys};
+    let trust = Trust::with_keys(TrustedKeys::parse(&trusted_keys()).unwrap());
+    let id = basic_id(&serial(9));
+    let mut air = Legacy::new(START_UNIX_S);
+    let mut seen_mixed = false;
+    for report in honest_track(20, 8.0, 0.5, 9, 0.0) {
+        air.time = START_UNIX_S + report.t;
+        let messages = second(&report, &id, &HONEST);
+        let covered: Vec<[u8; 25]> = messages[1..].iter().map(Message::encode).collect();
+        for m in &messages {
+            air.send(&m.encode());
+        }
+        let pages: Vec<[u8; 25]> = drip_pages(&covered, report.t, false).iter().map(Message::encode).collect();
+        let second_index = report.t.round() as u32;
+        for (n, page) in pages.iter().enumerate() {
+            match (second_index, n) {
+                (4, 2) | (7, 0) => {
+                    // Lost: the counter still counts it.
+                    air.counters[2] = air.counters[2].wrapping_add(1);
+                }
+                (10, 2) => {
+                    // Someone else's page 2 from this address, then the real one.
+                    let mut injected = *page;
+                    injected[10] ^= 0xFF;
+                    air.send(&injected);
+                    air.send(page);
+                }
+                _ => air.send(page),
+            }
+        }
+        let assessment = trust.assess(air.aircraft());
+        assert_ne!(assessment.verdict, TrustLevel::Spoofed, "t = {}: {:?}", report.t, assessment.findings);
+        seen_mixed |= assessment.findings.iter().any(|f| f.check.as_str() == "signature_over_mixed_pages");
+        if [4, 7].contains(&second_index) {
+            // The latest Wrapper is incomplete: the latest Location is not covered.
+            assert_eq!(assessment.verdict, TrustLevel::Plausible, "t = {}", report.t);
+        }
+        if second_index == 19 {
+            assert_eq!(assessment.verdict, TrustLevel::Authenticated, "{:?}", assessment.findings);
+        }
+    }
+    assert!(seen_mixed, "a failing mixed set is reported as a note");
+    let note = trust.assess(air.aircraft());
+    assert!(
+        note.findings.iter().all(|f| f.check.as_str() != "signature_over_mixed_pages" || f.severity == Severity::Note)
+    );
+}
+
+/// Over an extended transport the Wrapper carries no messages: it signs the
+/// other messages of its pack, and authenticates the aircraft.
+#[test]
+fn extended_wrapper_in_its_pack_authenticates() {
+    use spoof_corpus::{HONEST, START_UNIX_S, basic_id, det, honest_track, second, serial, trusted_keys};
+    let trust = Trust::with_keys(TrustedKeys::parse(&trusted_keys()).unwrap());
+    let key = SigningKey::from_bytes(&spoof_corpus::SIGNING_SEED);
+    let id = basic_id(&serial(4));
+    let mut tracker = Tracker::new();
+    for (i, report) in honest_track(5, 8.0, 0.5, 4, 0.0).iter().enumerate() {
+        let messages: Vec<[u8; 25]> = second(report, &id, &HONEST).iter().map(Message::encode).collect();
+        let since_2019 = (START_UNIX_S + report.t - drip::EPOCH_2019_UNIX_S) as u32;
+        let data = drip::sign_extended_wrapper(&key, since_2019 - 10, since_2019 + 120, &messages, &det());
+        let auth = fec::paginate(5, since_2019, &data, false).unwrap();
+        let mut payload = vec![0xF2, 25, (messages.len() + auth.len()) as u8];
+        for m in messages.iter().chain(&auth) {
+            payload.extend_from_slice(m);
+        }
+        let frame = RemoteIdFrame {
+            transport: Transport::BleExtended,
+            address: [0xC5, 9, 9, 9, 9, 9],
+            counter: i as u8,
+            payload: &payload,
+            phy: None,
+            crc_ok: None,
+        };
+        tracker.receive_frame(START_UNIX_S + report.t, &frame);
+    }
+    let aircraft = tracker.aircraft().next().unwrap();
+    assert!(aircraft.authentications().iter().any(|a| a.provenance == Provenance::OneFrame && !a.pack.is_empty()));
+    assert_eq!(trust.assess(aircraft).verdict, TrustLevel::Authenticated, "{:?}", trust.assess(aircraft).findings);
 }

@@ -342,44 +342,40 @@ impl Trust {
 
     #[cfg(feature = "drip")]
     fn authentication_findings(&self, aircraft: &Aircraft, findings: &mut Vec<Finding>) -> bool {
+        let outcomes = drip::check_all(aircraft, &self.keys);
+        let finding = |check, severity, value, count, time| Finding {
+            check,
+            severity,
+            value,
+            limit: 1.0,
+            count,
+            time,
+            address: None,
+        };
+        // Page sets that may mix two messages: a reception fault, a note.
+        let mixed: Vec<f64> = outcomes
+            .iter()
+            .filter_map(|o| matches!(o, drip::AuthCheck::MixedPages { .. }).then_some(o.time()))
+            .collect();
+        if let Some(&time) = mixed.iter().max_by(|a, b| a.total_cmp(b)) {
+            findings.push(finding(Check::SignatureOverMixedPages, Severity::Note, 0.0, mixed.len() as u32, time));
+        }
         match drip::check(aircraft, &self.keys) {
             Some(drip::AuthCheck::Valid { covers_claims, time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureValid,
-                    severity: Severity::Note,
-                    value: f64::from(u8::from(covers_claims)),
-                    limit: 1.0,
-                    count: 1,
+                findings.push(finding(
+                    Check::SignatureValid,
+                    Severity::Note,
+                    f64::from(u8::from(covers_claims)),
+                    1,
                     time,
-                    address: None,
-                });
+                ));
                 covers_claims
             }
-            Some(drip::AuthCheck::MixedPages { time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureOverMixedPages,
-                    severity: Severity::Note,
-                    value: 0.0,
-                    limit: 1.0,
-                    count: 1,
-                    time,
-                    address: None,
-                });
-                false
-            }
             Some(drip::AuthCheck::Invalid { time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureInvalid,
-                    severity: Severity::Spoofed,
-                    value: 0.0,
-                    limit: 1.0,
-                    count: 1,
-                    time,
-                    address: None,
-                });
+                findings.push(finding(Check::SignatureInvalid, Severity::Spoofed, 0.0, 1, time));
                 false
             }
-            None => false,
+            Some(drip::AuthCheck::MixedPages { .. }) | None => false,
         }
     }
 

@@ -156,12 +156,13 @@ impl Aircraft {
     pub(super) fn file(parts: FilingParts<'_>, slot: usize, received: Received) -> Option<UasKey> {
         let entry = parts.latest.get_mut(slot)?;
         let received = entry.insert(received);
+        parts.auth_pages.note_frame_message(received);
         match &received.message {
             Message::BasicId(basic_id) => {
                 Self::file_basic_id(parts.basic_ids, parts.identity_changes, basic_id, *received)
             }
             Message::Authentication(auth) => {
-                parts.auth_pages.file(auth, received.time);
+                parts.auth_pages.file(auth, received);
                 None
             }
             Message::Location(location) => {

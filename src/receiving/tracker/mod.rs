@@ -128,7 +128,7 @@ use crate::transport::{MAX_PACK_MESSAGES, MESSAGE_SIZE, RemoteIdFrame, Transport
 
 pub use aircraft::Aircraft;
 use aircraft::{FilingParts, UasKey};
-pub use authentication::AssembledAuth;
+pub use authentication::{AssembledAuth, BURST_SPAN_S, CANDIDATES, PARITY_SEARCH_LEAVES, Provenance};
 pub use extension::{AirframeClaims, PairedExtension};
 pub use history::Fix;
 pub use transmitter::Transmitter;

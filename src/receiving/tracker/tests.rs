@@ -240,26 +240,38 @@ fn authentication_assembly() {
     assert_eq!(assembled.timestamp, Since2019(1234));
     assert_eq!(assembled.data, data);
 
-    // A new page 0 (another timestamp) drops the old pages 1 and 2.
+    // Pages out of page order are no burst: they may be two messages.
+    assert_eq!((assembled.provenance, assembled.together), (Provenance::Scattered, false));
+
+    // A new page 0 (another message) keeps the old pages: with page 1 of the
+    // first message it makes a set, but not one whose pages are together.
     let new0 = auth(AuthPage::first(1, 30, Since2019(9999), [7; 17]).unwrap());
     send(&mut tracker, 2.0, 4, &new0);
-    assert_eq!(tracker.aircraft().next().unwrap().authentication(), None);
-    // A page of another auth type does not complete it.
+    let mixed = tracker.aircraft().next().unwrap().authentication().unwrap();
+    assert_eq!((mixed.provenance, mixed.together, mixed.timestamp), (Provenance::Scattered, false, Since2019(9999)));
+    // A page of another auth type is no page of it.
     let other_type: Message =
         Authentication::new(AuthType::OPERATOR_ID_SIGNATURE, AuthPage::other(1, [8; 23]).unwrap()).into();
     send(&mut tracker, 2.1, 5, &other_type);
-    assert_eq!(tracker.aircraft().next().unwrap().authentication(), None);
+    assert_eq!(tracker.aircraft().next().unwrap().authentication().unwrap().pages, mixed.pages);
     send(&mut tracker, 2.2, 6, &auth(AuthPage::other(1, [8; 23]).unwrap()));
     let assembled = tracker.aircraft().next().unwrap().authentication().unwrap();
     assert_eq!(assembled.data.len(), 30);
     assert_eq!(&assembled.data[..17], &[7; 17]);
     assert_eq!(&assembled.data[17..], &[8; 13]);
+    // The other type's page came between: not one burst.
+    assert_eq!(assembled.provenance, Provenance::Scattered);
+    // Every page 0 heard is proposed, the newest first.
+    let all = tracker.aircraft().next().unwrap().authentications();
+    assert_eq!(all.first().map(|a| a.timestamp), Some(Since2019(9999)));
+    assert!(all.iter().any(|a| a.timestamp == Since2019(1234) && a.data == data));
 
     // All pages in one pack: page 0 last still counts them.
     let mut tracker = Tracker::new();
     let payload = pack(&[page1, page2, page0]);
     tracker.receive_frame(1.0, &frame(Transport::BleExtended, BLE_A, 1, &payload));
-    assert_eq!(tracker.aircraft().next().unwrap().authentication().unwrap().data, data);
+    let assembled = tracker.aircraft().next().unwrap().authentication().unwrap();
+    assert_eq!((assembled.data, assembled.provenance, assembled.together), (data, Provenance::OneFrame, true));
 }
 
 fn extension(location_timestamp: u16, check: u16) -> Message {

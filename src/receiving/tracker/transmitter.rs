@@ -49,7 +49,9 @@ impl Stream {
         }
         if self.receptions > 0 {
             let step = counter.wrapping_sub(self.last_counter);
-            if step == 0 && *bytes != self.last_bytes {
+            // Several messages of one type in one frame (the pages of an
+            // Authentication in a pack) share its counter: not stuck.
+            if step == 0 && *bytes != self.last_bytes && time != self.last_time {
                 self.counter_stuck = self.counter_stuck.saturating_add(1);
             } else if step >= 128 && (time - self.last_time).abs() <= BACKSTEP_WINDOW_S {
                 self.counter_backsteps = self.counter_backsteps.saturating_add(1);

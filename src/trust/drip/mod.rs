@@ -404,6 +404,10 @@ pub fn verify(
     let (signed, valid, covers_content) = match sam {
         SAM_DRIP_WRAPPER => match Wrapper::parse(message.data) {
             Ok(w) => {
+                if w.is_extended() && message.pack.is_empty() {
+                    // Its pack is no longer known (or it came page by page): nothing to verify it over.
+                    return Verification::Malformed(DripError::Pages { problem: "extended Wrapper without its pack" });
+                }
                 let (valid, content): (bool, Vec<[u8; 25]>) = if w.is_extended() {
                     let key = key_for(&w.signed.det, keys, endorsed);
                     (key.is_some_and(|k| w.verify_over_pack(k, message.pack)), message.pack.to_vec())
@@ -499,6 +503,15 @@ pub enum AuthCheck {
     },
 }
 
+impl AuthCheck {
+    /// Receive time of the newest page.
+    pub fn time(&self) -> f64 {
+        match *self {
+            AuthCheck::Valid { time, .. } | AuthCheck::Invalid { time } | AuthCheck::MixedPages { time } => time,
+        }
+    }
+}
+
 /// The aircraft's claims and clocks (see [`Claims`]).
 pub fn claims_of(aircraft: &Aircraft) -> Claims {
     let now = aircraft.seen().1;
@@ -526,44 +539,66 @@ pub fn claims_of(aircraft: &Aircraft) -> Claims {
     }
 }
 
-/// Verifies the aircraft's assembled authentication against `keys` (module docs).
+/// Verifies the aircraft's assembled authentications against `keys`
+/// (module docs): every page set the tracker proposes
+/// ([`Aircraft::authentications`]) is joined ([`fec::join`], a lost page
+/// rebuilt) and verified. A failing set counts as forged only when its
+/// pages are together and none of them belongs to a set that verifies.
 pub fn check(aircraft: &Aircraft, keys: &TrustedKeys) -> Option<AuthCheck> {
-    let time = aircraft.latest(MessageType::Authentication).map_or(0.0, |r| r.time);
-    let assembled: Vec<_> =
-        aircraft.authentication().into_iter().filter(|a| a.auth_type == AuthType::SPECIFIC_AUTHENTICATION).collect();
+    // A forgery outweighs a valid signature; a valid one outweighs mixed pages;
+    // among valid ones, one that covers the claims wins.
+    let rank = |c: &AuthCheck| match c {
+        AuthCheck::Invalid { .. } => 3,
+        AuthCheck::Valid { covers_claims: true, .. } => 2,
+        AuthCheck::Valid { .. } => 1,
+        AuthCheck::MixedPages { .. } => 0,
+    };
+    check_all(aircraft, keys).into_iter().max_by_key(rank)
+}
+
+/// Every page set's outcome (see [`check`]), most recently heard page 0 first.
+pub fn check_all(aircraft: &Aircraft, keys: &TrustedKeys) -> Vec<AuthCheck> {
+    let assembled: Vec<_> = aircraft
+        .authentications()
+        .into_iter()
+        .filter(|a| a.auth_type == AuthType::SPECIFIC_AUTHENTICATION)
+        .filter_map(|a| fec::join(&a.pages).ok().map(|joined| (a, joined)))
+        .collect();
     let messages: Vec<SignedMessage<'_>> = assembled
         .iter()
-        .map(|a| SignedMessage {
-            data: &a.data,
-            page_timestamp: a.timestamp.0,
-            first_heard: time,
-            time,
-            together: true,
-            pack: &[],
+        .map(|(a, joined)| SignedMessage {
+            data: &joined.data,
+            page_timestamp: joined.timestamp,
+            first_heard: a.first_heard,
+            time: a.time,
+            together: a.together,
+            pack: &a.pack,
         })
         .collect();
     let claims = claims_of(aircraft);
     let results = verify_all(&messages, &claims, keys);
-    let time_of = |i: usize| messages.get(i).map_or(0.0, |m| m.time);
-    let mut outcome = None;
-    for (i, result) in results.iter().enumerate() {
-        let this = match result {
-            Verification::Invalid { together: true } => AuthCheck::Invalid { time: time_of(i) },
-            Verification::Invalid { together: false } => AuthCheck::MixedPages { time: time_of(i) },
-            Verification::Valid { .. } => AuthCheck::Valid { covers_claims: result.covers_claims(), time: time_of(i) },
+    let valid_pages: Vec<&[Option<[u8; 25]>]> = results
+        .iter()
+        .zip(&assembled)
+        .filter(|(r, _)| matches!(r, Verification::Valid { .. } | Verification::Endorsed { .. }))
+        .map(|(_, (a, _))| a.pages.as_slice())
+        .collect();
+    // A page of a set that verifies belongs to that message: a failing set
+    // that shares it mixes two messages.
+    let shares_a_valid_page = |pages: &[Option<[u8; 25]>]| {
+        valid_pages.iter().any(|valid| valid.iter().zip(pages).any(|(v, p)| v.is_some() && v == p))
+    };
+    let mut out = Vec::new();
+    for (result, (assembled, _)) in results.iter().zip(&assembled) {
+        let time = assembled.time;
+        out.push(match result {
+            Verification::Invalid { together: true } if !shares_a_valid_page(&assembled.pages) => {
+                AuthCheck::Invalid { time }
+            }
+            Verification::Invalid { .. } => AuthCheck::MixedPages { time },
+            Verification::Valid { .. } => AuthCheck::Valid { covers_claims: result.covers_claims(), time },
             _ => continue,
-        };
-        // A forgery outweighs a valid signature; a valid one outweighs mixed pages;
-        // among valid ones, one that covers the claims wins.
-        let rank = |c: &AuthCheck| match c {
-            AuthCheck::Invalid { .. } => 3,
-            AuthCheck::Valid { covers_claims: true, .. } => 2,
-            AuthCheck::Valid { .. } => 1,
-            AuthCheck::MixedPages { .. } => 0,
-        };
-        if outcome.as_ref().is_none_or(|o| rank(&this) > rank(o)) {
-            outcome = Some(this);
-        }
+        });
     }
-    outcome
+    out
 }
