@@ -67,12 +67,15 @@
 //!
 //! # Authentication
 //!
-//! Pages are kept per aircraft, the newest of each page number.
-//! [`Aircraft::authentication`] assembles them when page 0 and pages
-//! 1..=last_page_index are all present with the same authentication type:
-//! page 0's 17 bytes, then 23 bytes per page, cut to page 0's length. A page
-//! 0 that differs from the previous one (a new signature) drops the pages
-//! received before it.
+//! Pages are kept per aircraft and page number, up to
+//! [`CANDIDATES`] distinct pages each, with when and how they were heard.
+//! Several messages can be in flight at once, so nothing is dropped when a
+//! page 0 arrives: [`Aircraft::authentications`] proposes page sets per page
+//! 0 heard, each with its [`Provenance`] (one frame, one burst, a matching
+//! FEC parity page, or scattered), and [`Aircraft::authentication`] gives the
+//! most recent one whose pages are together (else the most recent complete
+//! one): page 0's 17 bytes, then 23 bytes per page, cut to page 0's length
+//! (`authentication.rs` has the rules).
 //!
 //! # uNMAC extension
 //!
