@@ -61,6 +61,12 @@ fn line_result(py: Python<'_>, line: &str, kind: Kind) -> PyResult<PyObject> {
 /// `data`: bytes, bytearray, memoryview, or hex text as the CLI takes it.
 /// `strict`: apply the reference decoder's pack rules exactly.
 /// Raises `ridx.DecodeError` (with `field`, `value`, `min`, `max`).
+///
+/// >>> ridx.decode("0212534e31" + "00" * 20)["uas_id"]
+/// 'SN1'
+/// >>> ridx.decode(bytes(3))
+/// Traceback (most recent call last):
+/// ridx.DecodeError: expected 25 bytes, got 3
 #[pyfunction]
 #[pyo3(signature = (data, *, strict = false))]
 fn decode(py: Python<'_>, data: &Bound<'_, PyAny>, strict: bool) -> PyResult<PyObject> {
@@ -106,6 +112,13 @@ pub fn encode_value(py: Python<'_>, value: &Value, strict: bool) -> PyResult<Vec
 ///
 /// `strict`: refuse packs the reference encoder refuses.
 /// Raises `ridx.EncodeError` naming the field, its value and its range.
+///
+/// >>> message = ridx.decode("0212534e31" + "00" * 20)
+/// >>> ridx.encode({**message, "uas_id": "SN2"}).hex()[:10]
+/// '0212534e32'
+/// >>> ridx.encode({**message, "ua_type": 16})
+/// Traceback (most recent call last):
+/// ridx.EncodeError: ua_type = 16 is outside 0..=15
 #[pyfunction]
 #[pyo3(signature = (message, *, strict = false))]
 fn encode<'py>(py: Python<'py>, message: &Bound<'py, PyAny>, strict: bool) -> PyResult<Bound<'py, PyBytes>> {

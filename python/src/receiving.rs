@@ -112,8 +112,10 @@ impl Capture {
 /// iterates its Remote ID frames as dicts, equal to the lines of
 /// `ridx capture FILE`.
 ///
-/// >>> for frame in ridx.read_capture("flight.pcap"):
-/// ...     print(frame["transport"], frame["message"]["message_type"])
+/// Example (with a capture of your own)::
+///
+///     for frame in ridx.read_capture("flight.pcap"):
+///         print(frame["transport"], frame["message"]["message_type"])
 #[pyfunction]
 fn read_capture(source: &Bound<'_, PyAny>) -> PyResult<Capture> {
     let reader: Box<dyn Read> = if source.hasattr("read")? {
@@ -165,10 +167,12 @@ fn transport_error(e: ridx::transport::TransportError) -> PyErr {
 /// read each aircraft's summary with its trust verdict, reasons and
 /// findings as `ridx capture --aircraft --json` prints them.
 ///
-/// >>> tracker = ridx.Tracker()
-/// >>> for frame in ridx.read_capture("flight.pcap"):
-/// ...     tracker.receive(frame)
-/// >>> [a["trust"]["verdict"] for a in tracker.aircraft()]
+/// Example (with a capture of your own)::
+///
+///     tracker = ridx.Tracker()
+///     for frame in ridx.read_capture("flight.pcap"):
+///         tracker.receive(frame)
+///     print([a["trust"]["verdict"] for a in tracker.aircraft()])
 #[pyclass(unsendable, module = "ridx")]
 pub struct Tracker {
     tracker: RustTracker,
