@@ -70,7 +70,17 @@ enum Command {
     /// or one summary per aircraft with --aircraft.
     Capture {
         /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
-        file: std::path::PathBuf,
+        /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
+        #[arg(required_unless_present = "interface")]
+        file: Option<std::path::PathBuf>,
+        /// Capture live from this network interface through libpcap (an 802.11 interface in
+        /// monitor mode: only beacons, probe responses and action frames are kept).
+        #[cfg(feature = "pcap")]
+        #[arg(long, conflicts_with_all = ["file", "follow"])]
+        interface: Option<String>,
+        /// Follow a growing file like `tail -f`: at its end, wait for more records instead of stopping.
+        #[arg(long)]
+        follow: bool,
         /// Print one summary per aircraft (tracker) instead of the frames.
         #[arg(long)]
         aircraft: bool,
@@ -83,6 +93,14 @@ enum Command {
         /// With --aircraft: key file of trusted DRIP keys (lines `DET-hex public-key-hex`).
         #[arg(long, requires = "aircraft")]
         trusted_keys: Option<std::path::PathBuf>,
+        /// With --aircraft: evaluate every pair of aircraft and print an alert when a pair's
+        /// distance falls below its uNMAC radius (and when it clears). Prints events as they happen.
+        #[arg(long, requires = "aircraft")]
+        conflicts: bool,
+        /// With --conflicts: the uNMAC profile of the radius (mac, remote_id, remote_id_accuracy,
+        /// candidate_1, candidate_2, candidate_3).
+        #[arg(long, requires = "conflicts", default_value = "remote_id")]
+        profile: String,
     },
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
@@ -212,11 +230,55 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Capture { file, aircraft, json, policy, trusted_keys } => {
-            let trust = cli::trust::policy_from_name(&policy)
-                .and_then(|p| Ok((p, cli::trust::trust_from_key_file(trusted_keys.as_deref())?)));
+        Command::Capture {
+            file,
+            follow,
+            aircraft,
+            json,
+            policy,
+            trusted_keys,
+            conflicts,
+            profile,
+            #[cfg(feature = "pcap")]
+            interface,
+        } => {
+            let trust = cli::trust::policy_from_name(&policy).and_then(|p| {
+                Ok((
+                    p,
+                    cli::trust::trust_from_key_file(trusted_keys.as_deref())?,
+                    cli::live::profile_from_name(&profile)?,
+                ))
+            });
+            #[cfg(feature = "pcap")]
+            let opened = match &interface {
+                Some(name) => cli::interface::open_interface(name)
+                    .map(|s| (name.clone(), Box::new(s) as Box<dyn cli::input::FrameSource>))
+                    .map_err(|e| format!("--interface {name}: {e}")),
+                None => open_file(file.as_deref(), follow),
+            };
+            #[cfg(not(feature = "pcap"))]
+            let opened = open_file(file.as_deref(), follow);
+            let (name, source) = match opened {
+                Ok(opened) => opened,
+                Err(e) => {
+                    eprintln!("ridx capture: {e}");
+                    return ExitCode::FAILURE;
+                }
+            };
+            let live_mode = aircraft && (follow || conflicts || file.is_none());
             match trust {
-                Ok((policy, trust)) => capture(&file, aircraft, json, &trust, policy),
+                Ok((policy, trust, profile)) if live_mode => {
+                    let config = cli::live::live_config(conflicts, profile, policy);
+                    capture_live(&name, source, json, trust, config)
+                }
+                Ok((policy, trust, _)) => {
+                    let size = if follow {
+                        0
+                    } else {
+                        file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
+                    };
+                    capture(&name, source, size, aircraft, json, &trust, policy)
+                }
                 Err(e) => {
                     eprintln!("ridx capture: {e}");
                     ExitCode::from(2)
@@ -260,8 +322,23 @@ const PROGRESS_BAR_BYTES: u64 = 4 << 20;
 /// Record errors printed one by one before only the summary counts them.
 const ERRORS_SHOWN: u64 = 10;
 
+/// The capture file (or standard input) as a frame source, with its name for messages.
+fn open_file(
+    file: Option<&std::path::Path>,
+    follow: bool,
+) -> Result<(String, Box<dyn cli::input::FrameSource>), String> {
+    let path = file.unwrap_or(std::path::Path::new("-"));
+    let name = path.display().to_string();
+    match cli::input::open_capture(path, follow) {
+        Ok(reader) => Ok((name, Box::new(reader))),
+        Err(e) => Err(format!("{name}: {e}")),
+    }
+}
+
 fn capture(
-    path: &std::path::Path,
+    path: &str,
+    mut reader: Box<dyn cli::input::FrameSource>,
+    size: u64,
     by_aircraft: bool,
     json: bool,
     trust: &ridx::trust::Trust,
@@ -269,14 +346,6 @@ fn capture(
 ) -> ExitCode {
     use std::io::IsTerminal;
 
-    let mut reader = match cli::input::open_capture(path) {
-        Ok(reader) => reader,
-        Err(e) => {
-            eprintln!("ridx capture: {}: {e}", path.display());
-            return ExitCode::FAILURE;
-        }
-    };
-    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
     let progress = (size > PROGRESS_BAR_BYTES && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(size);
         if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {bytes}/{total_bytes} {eta}") {
@@ -286,6 +355,9 @@ fn capture(
     });
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
+    // A line goes out as soon as its record is complete unless the output
+    // is a regular file (where only the throughput matters).
+    let flush_each = !cli::input::stdout_is_regular_file();
     let mut tracker = ridx::tracker::Tracker::new();
     let mut last_time = 0.0;
     let mut errors = 0u64;
@@ -304,7 +376,7 @@ fn capture(
                 errors += 1;
                 failed |= e.is_fatal();
                 if errors <= ERRORS_SHOWN || e.is_fatal() {
-                    eprintln!("ridx capture: {}: {e}", path.display());
+                    eprintln!("ridx capture: {path}: {e}");
                 }
                 continue;
             }
@@ -315,7 +387,7 @@ fn capture(
                 tracker.receive_frame(last_time, &frame);
             }
         } else if let Some(line) = cli::capture_line(&packet)
-            && let Err(e) = writeln!(out, "{line}")
+            && let Err(e) = writeln!(out, "{line}").and_then(|()| if flush_each { out.flush() } else { Ok(()) })
         {
             if e.kind() == std::io::ErrorKind::BrokenPipe {
                 return ExitCode::SUCCESS;
@@ -329,28 +401,83 @@ fn capture(
     let written = if !by_aircraft {
         Ok(())
     } else if json {
-        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+        tracker
+            .aircraft()
+            .try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+            .and_then(|()| writeln!(out, "{}", cli::trust::scene_json(&tracker, trust)))
     } else {
         write!(out, "{}", cli::aircraft_table(tracker.aircraft()))
             .and_then(|()| write!(out, "{}", cli::trust::trust_table(tracker.aircraft(), trust)))
+            .and_then(|()| write!(out, "{}", cli::trust::scene_table(&tracker, trust)))
     };
     match written.and_then(|()| out.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return ExitCode::FAILURE,
         _ => {}
     }
-    eprintln!("ridx capture: {}: {}", path.display(), reader.stats());
+    eprintln!("ridx capture: {path}: {}", reader.summary());
     if by_aircraft {
         let s = tracker.stats();
         eprintln!(
-            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges",
+            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges, {} unattributed",
             tracker.len(),
             s.messages,
             s.duplicates,
             s.undecodable,
             s.bad_crc,
-            s.merges
+            s.merges,
+            s.unattributed
         );
     }
+    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// `ridx capture --aircraft --follow` / `--conflicts`: the live receiver's
+/// events as each record arrives.
+fn capture_live(
+    path: &str,
+    mut reader: Box<dyn cli::input::FrameSource>,
+    json: bool,
+    trust: ridx::trust::Trust,
+    config: ridx::receiving::LiveConfig,
+) -> ExitCode {
+    use std::io::IsTerminal;
+
+    let stdout = std::io::stdout();
+    let table = !json && stdout.is_terminal();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut output = cli::live::EventOutput::new(table, !cli::input::stdout_is_regular_file());
+    let mut live = ridx::receiving::Live::new(config, trust);
+    let mut events = Vec::new();
+    let mut last_time = 0.0;
+    let (mut errors, mut failed) = (0u64, false);
+    for packet in reader.by_ref() {
+        let packet = match packet {
+            Ok(packet) => packet,
+            Err(e) => {
+                errors += 1;
+                failed |= e.is_fatal();
+                if errors <= ERRORS_SHOWN || e.is_fatal() {
+                    eprintln!("ridx capture: {path}: {e}");
+                }
+                continue;
+            }
+        };
+        let Some(frame) = packet.remote_id() else { continue };
+        last_time = packet.time.unwrap_or(last_time);
+        events.clear();
+        live.receive(last_time, &frame, &mut events);
+        match output.write(&mut out, &live, &events) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => return ExitCode::SUCCESS,
+            Err(_) => return ExitCode::FAILURE,
+            Ok(()) => {}
+        }
+    }
+    if let Err(e) = output.finish(&mut out, &live)
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        return ExitCode::FAILURE;
+    }
+    eprintln!("ridx capture: {path}: {}", reader.summary());
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
 
@@ -456,6 +583,12 @@ fn finish_study(
         }
     }
     let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
-    eprintln!("ridx: wrote {}", names.join(", "));
-    print_text(&text)
+    if json {
+        // Standard output holds the JSON document alone.
+        eprintln!("ridx: wrote {}", names.join(", "));
+        print_text(&text)
+    } else {
+        // The table, then where the files went (the numbers at full precision, and the figures).
+        print_text(&format!("{text}\nwritten: {}\n", names.join(", ")))
+    }
 }
