@@ -262,6 +262,8 @@ struct Known {
     reasons: Vec<String>,
     assessed_at: f64,
     corrections: [Option<crate::evaluation::overrides::Correction>; 6],
+    /// The policy refuses this aircraft's claims (non-compliant under `refusing_noncompliant`).
+    claims_refused: bool,
     changed_at: f64,
     /// What `changed` compares: Location time, transmitters, Basic IDs.
     signature: (f64, usize, usize),
@@ -423,6 +425,7 @@ impl Live {
             reasons: Vec::new(),
             assessed_at: f64::NEG_INFINITY,
             corrections: [None; 6],
+            claims_refused: false,
             changed_at: f64::NEG_INFINITY,
             signature,
             input_location_time: f64::NAN,
@@ -435,6 +438,7 @@ impl Live {
             let assessment = self.trust.assess(aircraft);
             known.assessed_at = time;
             known.corrections = assessment.corrections;
+            known.claims_refused = assessment.claims_refused;
             let reasons: Vec<String> = assessment.reasons().map(|f| String::from(f.check.as_str())).collect();
             if assessment.verdict != known.verdict && !is_new {
                 events.push(LiveEvent::Verdict(VerdictChange {
@@ -466,8 +470,13 @@ impl Live {
         }
         known.input_location_time = location_time;
         let Some(frame) = self.frame else { return };
-        let assessment =
-            crate::trust::Assessment { verdict: known.verdict, findings: Vec::new(), corrections: known.corrections };
+        let assessment = crate::trust::Assessment {
+            verdict: known.verdict,
+            findings: Vec::new(),
+            corrections: known.corrections,
+            compliance: Vec::new(),
+            claims_refused: known.claims_refused,
+        };
         known.input = Trust::judge(aircraft, &frame, &assessment).map(|(judged, _)| judged);
         let Some(input) = known.input else { return };
         let others: Vec<(AircraftId, Judged, f64)> = self
