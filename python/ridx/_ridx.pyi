@@ -96,7 +96,14 @@ Address = Union[str, BytesLike]
 class Tracker:
     """Frames in, aircraft (with trust verdicts and findings) out: `ridx capture --aircraft --json`."""
 
-    def __init__(self, *, policy: str = "conservative", trusted_keys: Optional[Union[str, os.PathLike]] = None) -> None: ...
+    def __init__(
+        self,
+        *,
+        policy: str = "conservative",
+        trusted_keys: Optional[Union[str, os.PathLike]] = None,
+        conflicts: Optional[str] = None,
+        expire_after: Optional[float] = None,
+    ) -> None: ...
     def receive(self, frame: Json) -> Optional[int]:
         """A frame dict of `read_capture`; the aircraft number, or None when not used."""
     def receive_ble_advertising_data(self, adv_data: BytesLike, address: Address, time: float) -> Optional[int]:
@@ -105,7 +112,14 @@ class Tracker:
         """The service data of UUID 0xFFFA (bleak's `service_data[...]`)."""
     def receive_wifi_element(self, element: BytesLike, address: Address, time: float) -> Optional[int]:
         """An 802.11 vendor-specific element, whole or its body (scapy's Dot11Elt ID 221)."""
-    def expire(self, now: float, max_age: float) -> int: ...
+    def advance(self, now: float) -> None:
+        """Moves the capture clock without a frame, expiring aircraft not heard for `expire_after`."""
+    def events(self) -> List[Json]:
+        """Live events since the last call: appeared, changed, verdict, expired, conflict, cleared."""
+    def conflicts(self) -> List[Json]:
+        """The pairs in conflict now, with their latest alert."""
+    def scene(self) -> Json:
+        """The scene's judgement (the last line of `ridx capture --aircraft --json`)."""
     def aircraft(self) -> List[Json]:
         """One summary per aircraft, with `trust` (verdict, reasons, findings, overrides)."""
     def stats(self) -> Dict[str, int]: ...

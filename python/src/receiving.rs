@@ -9,9 +9,9 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyString};
 use ridx::capture::CaptureReader;
 use ridx::evaluation::Policy;
-use ridx::tracker::{FrameOutcome, Tracker as RustTracker};
+use ridx::receiving::live::{Live, LiveEvent};
+use ridx::tracker::FrameOutcome;
 use ridx::transport::{RemoteIdFrame, Transport, host};
-use ridx::trust::Trust;
 
 use crate::codec::bytes_of;
 use crate::errors::CaptureError;
@@ -175,35 +175,98 @@ fn transport_error(e: ridx::transport::TransportError) -> PyErr {
 ///     print([a["trust"]["verdict"] for a in tracker.aircraft()])
 #[pyclass(unsendable, module = "ridx")]
 pub struct Tracker {
-    tracker: RustTracker,
-    trust: Trust,
+    live: Live,
     policy: Policy,
     /// The last receive time (a frame without one is taken to be then, as `ridx capture` does).
     last_time: f64,
+    /// Live events not yet taken by `events()`, at most `EVENTS_KEPT`.
+    events: std::collections::VecDeque<LiveEvent>,
+    events_dropped: u64,
+    scratch: Vec<LiveEvent>,
 }
+
+/// Live events kept for `Tracker.events()`; older ones are dropped (and counted).
+const EVENTS_KEPT: usize = 65_536;
 
 impl Tracker {
     fn file(&mut self, time: Option<f64>, frame: Option<RemoteIdFrame<'_>>) -> Option<u64> {
         let frame = frame?;
         self.last_time = time.unwrap_or(self.last_time);
-        match self.tracker.receive_frame(self.last_time, &frame) {
-            FrameOutcome::Tracked { aircraft, .. } => Some(aircraft.0),
+        self.scratch.clear();
+        let outcome = self.live.receive(self.last_time, &frame, &mut self.scratch);
+        for event in self.scratch.drain(..) {
+            if self.events.len() == EVENTS_KEPT {
+                self.events.pop_front();
+                self.events_dropped += 1;
+            }
+            self.events.push_back(event);
+        }
+        match outcome {
+            Some(FrameOutcome::Tracked { aircraft, .. }) => Some(aircraft.0),
             _ => None,
         }
     }
+}
+
+fn event_json(py: Python<'_>, event: &impl serde::Serialize) -> PyResult<PyObject> {
+    let text = serde_json::to_string(event).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    json::text_to_python(py, &text)
 }
 
 #[pymethods]
 impl Tracker {
     /// `policy`: "conservative" (only authenticated claims shrink a radius)
     /// or "cooperative"; `trusted_keys`: a key file of trusted DRIP keys
-    /// (lines `DET-hex public-key-hex`).
+    /// (lines `DET-hex public-key-hex`). `conflicts`: a uNMAC profile
+    /// (`"remote_id"`, …) to evaluate every pair under, with `policy`, as
+    /// `ridx capture --aircraft --conflicts --profile P` does: `events()`
+    /// then holds `conflict` and `cleared` alerts. `expire_after`: forget an
+    /// aircraft not heard for this many capture seconds (None: never, as
+    /// `ridx capture --aircraft`; the live CLI uses 30).
     #[new]
-    #[pyo3(signature = (*, policy = "conservative", trusted_keys = None))]
-    fn new(policy: &str, trusted_keys: Option<std::path::PathBuf>) -> PyResult<Self> {
+    #[pyo3(signature = (*, policy = "conservative", trusted_keys = None, conflicts = None, expire_after = None))]
+    fn new(
+        policy: &str,
+        trusted_keys: Option<std::path::PathBuf>,
+        conflicts: Option<&str>,
+        expire_after: Option<f64>,
+    ) -> PyResult<Self> {
         let policy = ridx_cli::trust::policy_from_name(policy).map_err(PyValueError::new_err)?;
         let trust = ridx_cli::trust::trust_from_key_file(trusted_keys.as_deref()).map_err(PyValueError::new_err)?;
-        Ok(Self { tracker: RustTracker::new(), trust, policy, last_time: 0.0 })
+        let profile = conflicts.map(ridx_cli::live::profile_from_name).transpose().map_err(PyValueError::new_err)?;
+        let mut config = ridx_cli::live::live_config(
+            profile.is_some(),
+            profile.unwrap_or(ridx::evaluation::Profile::RemoteId),
+            policy,
+        );
+        config.expire_after_s = match expire_after {
+            Some(s) if s.is_nan() || s <= 0.0 => {
+                return Err(PyValueError::new_err(format!("expire_after = {s}: must be a positive number of seconds")));
+            }
+            Some(s) => s,
+            None => f64::INFINITY,
+        };
+        Ok(Self {
+            live: Live::new(config, trust),
+            policy,
+            last_time: 0.0,
+            events: Default::default(),
+            events_dropped: 0,
+            scratch: Vec::new(),
+        })
+    }
+
+    /// The live events since the last call, as `ridx capture --aircraft
+    /// --conflicts --json` prints them: `appeared`, `changed`, `verdict`,
+    /// `expired`, and with `conflicts` set, `conflict` and `cleared`.
+    fn events(&mut self, py: Python<'_>) -> PyResult<Vec<PyObject>> {
+        self.events.drain(..).map(|e| event_json(py, &e)).collect()
+    }
+
+    /// The pairs in conflict now, each with its latest alert (aircraft,
+    /// distance, radius, profile, trust levels, time to closest approach).
+    fn conflicts(&self, py: Python<'_>) -> PyResult<Vec<PyObject>> {
+        self.live.conflicts().map(|a| event_json(py, a)).collect()
     }
 
     /// Files a frame dict of `read_capture` (its `transport`, `address`,
@@ -270,8 +333,16 @@ impl Tracker {
     }
 
     /// Forgets aircraft not heard for `max_age` seconds before `now`; returns how many.
-    fn expire(&mut self, now: f64, max_age: f64) -> usize {
-        self.tracker.expire(now, max_age)
+    /// Moves the capture clock to `now` without a frame (when the radio goes
+    /// quiet), expiring the aircraft not heard for `expire_after`.
+    fn advance(&mut self, now: f64) {
+        self.scratch.clear();
+        self.live.advance(now, &mut self.scratch);
+        self.events.extend(self.scratch.drain(..));
+        while self.events.len() > EVENTS_KEPT {
+            self.events.pop_front();
+            self.events_dropped += 1;
+        }
     }
 
     /// One dict per aircraft, as `ridx capture --aircraft --json` prints:
@@ -279,16 +350,26 @@ impl Tracker {
     /// authentication, and `trust` (verdict, reasons, findings, each
     /// transmitter's verdict, the policy's overrides).
     fn aircraft(&self, py: Python<'_>) -> PyResult<Vec<PyObject>> {
-        self.tracker
+        let trust = self.live.trust();
+        self.live
+            .tracker()
             .aircraft()
-            .map(|a| json::text_to_python(py, &ridx_cli::trust::aircraft_json_with_trust(a, &self.trust, self.policy)))
+            .map(|a| json::text_to_python(py, &ridx_cli::trust::aircraft_json_with_trust(a, trust, self.policy)))
             .collect()
+    }
+
+    /// The judgement of the whole scene, as the last line of `ridx capture
+    /// --aircraft --json`: alarms (floods, shared operator positions,
+    /// transmitters appearing together), the aircraft judged plausible, the
+    /// transmitters shared by several identities, the unattributed Locations.
+    fn scene(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json::text_to_python(py, &ridx_cli::trust::scene_json(self.live.tracker(), self.live.trust()))
     }
 
     /// Counts over everything received: frames, bad_crc, bad_payload,
     /// messages, duplicates, undecodable, merges, aircraft.
     fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let s = self.tracker.stats();
+        let s = self.live.tracker().stats();
         let d = PyDict::new(py);
         d.set_item("frames", s.frames)?;
         d.set_item("bad_crc", s.bad_crc)?;
@@ -297,11 +378,12 @@ impl Tracker {
         d.set_item("duplicates", s.duplicates)?;
         d.set_item("undecodable", s.undecodable)?;
         d.set_item("merges", s.merges)?;
-        d.set_item("aircraft", self.tracker.len())?;
+        d.set_item("aircraft", self.live.tracker().len())?;
+        d.set_item("events_dropped", self.events_dropped)?;
         Ok(d)
     }
 
     fn __len__(&self) -> usize {
-        self.tracker.len()
+        self.live.tracker().len()
     }
 }

@@ -48,7 +48,7 @@ def test_tracker_aircraft_equal_the_cli(cli, root, name, policy):
     path = spoof(root, name)
     want = cli.json_lines("capture", str(path), "--aircraft", "--json", "--policy", policy)
     tracker = tracked(ridx.read_capture(path), policy=policy)
-    assert tracker.aircraft() == want and len(tracker) == len(want) > 0
+    assert tracker.aircraft() + [tracker.scene()] == want and len(tracker) == len(want) - 1 > 0
     assert all("verdict" in a["trust"] and "findings" in a["trust"] for a in tracker.aircraft())
 
 
@@ -97,6 +97,46 @@ def test_the_sample_capture_tracks_and_judges_as_the_cli(cli, shared_captures):
     assert frames == cli.json_lines("capture", str(path))
     tracker = tracked(frames)
     want = cli.json_lines("capture", str(path), "--aircraft", "--json")
-    assert tracker.aircraft() == want and len(want) > 0
-    assert any(a["position"] is not None for a in want)
+    assert tracker.aircraft() + [tracker.scene()] == want and len(want) > 1
+    assert any(a.get("position") is not None for a in want[:-1])
     assert all(isinstance(a["trust"]["verdict"], str) for a in tracker.aircraft())
+
+
+def beacon_capture(path, frames):
+    """A pcap (link type 105, 802.11) of beacons carrying the Remote ID vendor IE: (time, address, counter, pack)."""
+    import struct
+
+    records = [struct.pack("<IHHiIII", 0xA1B2C3D4, 2, 4, 0, 0, 65535, 105)]
+    for time, address, counter, pack in frames:
+        body = bytes([0xFA, 0x0B, 0xBC, 0x0D, counter]) + pack
+        frame = (bytes([0x80, 0, 0, 0]) + b"\xff" * 6 + address + address + b"\0\0"
+                 + b"\0" * 8 + struct.pack("<HH", 100, 0x0420) + b"\0\0" + bytes([0xDD, len(body)]) + body)
+        seconds = int(time)
+        records.append(struct.pack("<IIII", seconds, round((time - seconds) * 1e6), len(frame), len(frame)) + frame)
+    path.write_bytes(b"".join(records))
+
+
+def test_live_conflicts_equal_the_cli(cli, tmp_path):
+    base = ridx.decode("12" + "00" * 24)
+    basic = ridx.decode("02" + "12" + "00" * 23)
+    frames = []
+    for t in range(12):
+        for k, (address, serial, east) in enumerate([(b"\x02\0\0\0\0\x0a", "RDXA0001", 0.0), (b"\x02\0\0\0\0\x0b", "RDXB0002", 0.00004)]):
+            location = {**base, "status": "airborne", "latitude": 52.0, "longitude": 4.0 + east + t * 0.00001,
+                        "altitude_geo": 100.0, "speed_horizontal": 1.0, "direction": 90.0, "timestamp": float(t),
+                        "horiz_accuracy": 10, "vert_accuracy": 4}
+            pack = ridx.encode_pack([{**basic, "uas_id": serial}, location])
+            frames.append((1_700_000_000 + t + k * 0.01, address, t, pack))
+    path = tmp_path / "two_close.pcap"
+    beacon_capture(path, frames)
+    want = cli.json_lines("capture", str(path), "--aircraft", "--conflicts", "--json", "--profile", "remote_id")
+    assert any(e["event"] == "conflict" for e in want), want
+    tracker = ridx.Tracker(conflicts="remote_id", expire_after=30.0)
+    for frame in ridx.read_capture(path):
+        tracker.receive(frame)
+    assert tracker.events() == want
+    assert tracker.events() == []  # taken
+    conflicts = tracker.conflicts()
+    assert len(conflicts) == 1 and conflicts[0]["distance_m"] < conflicts[0]["radius_m"]
+    with pytest.raises(ValueError):
+        ridx.Tracker(conflicts="no_such_profile")

@@ -330,6 +330,11 @@ impl Live {
         &self.tracker
     }
 
+    /// The trust checks it judges with.
+    pub fn trust(&self) -> &Trust {
+        &self.trust
+    }
+
     /// The settings.
     pub fn config(&self) -> &LiveConfig {
         &self.config
