@@ -17,7 +17,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 vectors="$here/../tests/data/reference_dev.jsonl"
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(message_decode pack_decode round_trip extension
-    transport_ble transport_wifi transport_radiotap transport_sniffer capture_reader)
+    transport_ble transport_wifi transport_radiotap transport_sniffer transport_hci capture_reader)
 built=0
 for target in "${targets[@]}"; do
     case "$target" in

@@ -40,7 +40,8 @@ pub mod trust;
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub use codec::json;
 pub use codec::{
-    auth, basic_id, enums, error, extension, french, location, message, operator_id, pack, self_id, system, units, wire,
+    auth, basic_id, dji, enums, error, extension, french, location, message, operator_id, pack, self_id, system, units,
+    wire,
 };
 /// The uNMAC evaluator under its earlier name; [`evaluation`] is the same module.
 #[cfg(feature = "unmac")]

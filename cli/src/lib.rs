@@ -1,11 +1,13 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod dji;
 pub mod figures;
 pub mod hex;
 pub mod input;
 pub mod json_input;
 pub mod study;
+pub mod vendor;
 
 use serde_json::{Value, json};
 use std::string::{String, ToString};

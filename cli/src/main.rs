@@ -84,6 +84,13 @@ enum Command {
         #[arg(long, requires = "aircraft")]
         trusted_keys: Option<std::path::PathBuf>,
     },
+    /// Decode DJI DroneID OcuSync payloads (91 bytes, hex, one per line, as the
+    /// NDSS 2023 receiver demodulates them): one JSON line each; a bad CRC is
+    /// reported and its record left out.
+    Dji {
+        /// The file of hex payloads (`-` reads standard input), or one payload's hex.
+        file: std::path::PathBuf,
+    },
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
     Simulate(Box<SimulateArgs>),
@@ -223,6 +230,7 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Command::Dji { file } => dji(&file),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut <Args as clap::CommandFactory>::command(), "ridx", &mut script);
@@ -287,6 +295,7 @@ fn capture(
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut tracker = ridx::tracker::Tracker::new();
+    let mut vendor_ids = cli::vendor::VendorIdentities::default();
     let mut last_time = 0.0;
     let mut errors = 0u64;
     let mut failed = false;
@@ -310,17 +319,21 @@ fn capture(
             }
         };
         if by_aircraft {
+            last_time = packet.time.unwrap_or(last_time);
             if let Some(frame) = packet.remote_id() {
-                last_time = packet.time.unwrap_or(last_time);
                 tracker.receive_frame(last_time, &frame);
             }
-        } else if let Some(line) = cli::capture_line(&packet)
-            && let Err(e) = writeln!(out, "{line}")
-        {
-            if e.kind() == std::io::ErrorKind::BrokenPipe {
-                return ExitCode::SUCCESS;
+            // French and DJI vendor IEs: their aircraft beside the F3411 ones.
+            vendor_ids.track(&mut tracker, last_time, &packet);
+        } else {
+            for line in [cli::capture_line(&packet), cli::vendor::capture_line(&packet)].into_iter().flatten() {
+                if let Err(e) = writeln!(out, "{line}") {
+                    if e.kind() == std::io::ErrorKind::BrokenPipe {
+                        return ExitCode::SUCCESS;
+                    }
+                    return ExitCode::FAILURE;
+                }
             }
-            return ExitCode::FAILURE;
         }
     }
     if let Some(bar) = progress {
@@ -329,7 +342,9 @@ fn capture(
     let written = if !by_aircraft {
         Ok(())
     } else if json {
-        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+        tracker.aircraft().try_for_each(|a| {
+            writeln!(out, "{}", vendor_ids.annotate(a, cli::trust::aircraft_json_with_trust(a, trust, policy)))
+        })
     } else {
         write!(out, "{}", cli::aircraft_table(tracker.aircraft()))
             .and_then(|()| write!(out, "{}", cli::trust::trust_table(tracker.aircraft(), trust)))
@@ -350,6 +365,55 @@ fn capture(
             s.bad_crc,
             s.merges
         );
+    }
+    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// `ridx dji FILE`: one JSON line per hex OcuSync payload; fails when a line
+/// does not decode or its CRC is bad (each is still reported).
+fn dji(path: &std::path::Path) -> ExitCode {
+    use std::io::Read;
+    /// At most 16 MiB of hex is read (some 90 000 payloads); more is refused, not buffered.
+    const LIMIT: u64 = 16 << 20;
+    let hex_argument = path.to_str().filter(|p| !path.exists() && ridx::json::parse_hex(p).is_some());
+    let mut source: Box<dyn Read> = if path == std::path::Path::new("-") {
+        Box::new(std::io::stdin().lock())
+    } else if let Some(hex) = hex_argument {
+        // Not a file but hex: one payload.
+        Box::new(std::io::Cursor::new(hex.as_bytes().to_vec()))
+    } else {
+        match std::fs::File::open(path) {
+            Ok(file) => Box::new(file),
+            Err(e) => {
+                eprintln!("ridx dji: {}: {e}", path.display());
+                return ExitCode::FAILURE;
+            }
+        }
+    };
+    let mut text = String::new();
+    match Read::take(&mut source, LIMIT + 1).read_to_string(&mut text) {
+        Ok(n) if n as u64 > LIMIT => {
+            eprintln!("ridx dji: {}: more than {LIMIT} bytes", path.display());
+            return ExitCode::FAILURE;
+        }
+        Ok(_) => {}
+        Err(e) => {
+            eprintln!("ridx dji: {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+    }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut failed = false;
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
+        let value = cli::dji::ocusync_line(line);
+        failed |= value.get("error").is_some();
+        if writeln!(out, "{value}").is_err() {
+            return ExitCode::FAILURE;
+        }
+    }
+    if out.flush().is_err() {
+        return ExitCode::FAILURE;
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }

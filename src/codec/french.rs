@@ -35,6 +35,11 @@
 //! ([`FrenchRemoteId::unknown_tlvs`]), never interpreted. The encoder writes
 //! the TLVs in type order, as the reference does, then the unknown ones.
 
+use crate::{
+    Altitude, Angle, BasicId, Direction, HeightType, HorizontalSpeed, IdType, Location, Message, OperatorLocationType,
+    System, UaType, UasId,
+};
+
 /// TLV type codes and value lengths (`spec/french_fields.csv`).
 pub mod tlv {
     /// Protocol version.
@@ -519,6 +524,90 @@ impl<'a> FrenchRemoteId<'a> {
     }
 }
 
+/// The F3411 messages a French beacon says, for a receiver that tracks both
+/// (the tracker files them under [`crate::transport::Transport::WifiFrench`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct AsF3411 {
+    /// Basic ID, serial number = the ANSI/CTA-2063 id (when present, 1–20
+    /// bytes): the identity an F3411 broadcast of the same aircraft carries.
+    pub basic_id: Option<BasicId>,
+    /// Location: position, height over take-off, speed, course (when the
+    /// position is present). The French altitude is above mean sea level,
+    /// F3411's geodetic altitude is above the WGS-84 ellipsoid: it is not
+    /// copied (the geoid is some 50 m off in France), it stays unknown.
+    pub location: Option<Location>,
+    /// System: operator location type take-off, at the take-off point (when
+    /// both take-off coordinates are present).
+    pub system: Option<System>,
+}
+
+impl AsF3411 {
+    /// The messages there are, Basic ID first.
+    pub fn messages(&self) -> impl Iterator<Item = Message> {
+        let basic = self.basic_id.map(Message::from);
+        let location = self.location.map(Message::from);
+        let system = self.system.map(Message::from);
+        basic.into_iter().chain(location).chain(system)
+    }
+}
+
+impl FrenchRemoteId<'_> {
+    /// The F3411 messages this beacon says ([`AsF3411`]).
+    pub fn as_f3411(&self) -> AsF3411 {
+        let basic_id = self
+            .ansi_cta2063_id
+            .filter(|id| !id.is_empty())
+            .and_then(|id| UasId::from_text(id).ok())
+            .map(|id| BasicId::new(IdType::SERIAL_NUMBER, UaType::NONE, id));
+        let location = match (self.latitude, self.longitude) {
+            (Some(latitude), Some(longitude)) => {
+                // 10⁻⁵ degree is a whole number of F3411's 10⁻⁷ degree: exact.
+                let mut location = Location::default();
+                if let (Ok(lat), Ok(lon)) = (
+                    Angle::latitude("latitude", latitude.degrees()),
+                    Angle::longitude("longitude", longitude.degrees()),
+                ) {
+                    location = location.with_latitude(lat).with_longitude(lon);
+                }
+                if let Some(height) = self.height_m.and_then(|h| Altitude::from_metres("height", f32::from(h)).ok()) {
+                    location = location.with_height_type(HeightType::OVER_TAKEOFF).with_height(height);
+                }
+                // 255 m/s is beyond F3411's 254.25 m/s (and the reference's "unknown").
+                if let Some(speed) =
+                    self.speed_m_s.and_then(|v| HorizontalSpeed::from_metres_per_second(f32::from(v)).ok())
+                {
+                    location = location.with_speed_horizontal(speed);
+                }
+                if let Some(direction) = self.course.and_then(|c| Direction::from_degrees(f32::from(c.degrees())).ok())
+                {
+                    location = location.with_direction(direction);
+                }
+                Some(location)
+            }
+            _ => None,
+        };
+        let system = match (self.takeoff_latitude, self.takeoff_longitude) {
+            (Some(latitude), Some(longitude)) => {
+                match (
+                    Angle::latitude("operator_latitude", latitude.degrees()),
+                    Angle::longitude("operator_longitude", longitude.degrees()),
+                ) {
+                    (Ok(lat), Ok(lon)) => Some(
+                        System::default()
+                            .with_operator_location_type(OperatorLocationType::TAKEOFF)
+                            .with_operator_latitude(lat)
+                            .with_operator_longitude(lon)
+                            .with_area_count(1),
+                    ),
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        AsF3411 { basic_id, location, system }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     extern crate std;
@@ -609,6 +698,28 @@ mod tests {
         assert_eq!((decoded.speed_m_s, decoded.course.map(Course::degrees)), (Some(0xFE), Some(0)));
         let n = decoded.encode(&mut out).unwrap();
         assert_eq!(&out[..n], &c[..]);
+    }
+
+    #[test]
+    fn as_f3411_messages() {
+        let mut tlvs = hex("010101 030E");
+        tlvs.extend_from_slice(b"1596F3Q4R7ABCD");
+        tlvs.extend_from_slice(&hex(
+            "0404004A8D4D 050400038048 06020078 0702002D 0804004A8D4C 090400038048 0A010C 0B02010E",
+        ));
+        let f3411 = FrenchRemoteId::decode(&tlvs).unwrap().as_f3411();
+        let basic = f3411.basic_id.unwrap();
+        assert_eq!((basic.id_type(), basic.uas_id_text()), (IdType::SERIAL_NUMBER, &b"1596F3Q4R7ABCD"[..]));
+        let location = f3411.location.unwrap();
+        assert_eq!((location.latitude().degrees(), location.longitude().degrees()), (48.85837, 2.29448));
+        assert_eq!(location.height().metres(), Some(45.0));
+        assert_eq!(location.speed_horizontal().metres_per_second(), Some(12.0));
+        assert_eq!(location.direction().degrees(), Some(270.0));
+        let system = f3411.system.unwrap();
+        assert_eq!((system.operator_latitude().degrees(), system.operator_longitude().degrees()), (48.85836, 2.29448));
+        assert_eq!(system.operator_location_type(), OperatorLocationType::TAKEOFF);
+        assert_eq!(f3411.messages().count(), 3);
+        assert_eq!(FrenchRemoteId::default().as_f3411().messages().count(), 0);
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The codec: the wire helpers, the scaling rules and spec enums, one file per
 //! message type, the message pack and the uNMAC extension; and the two
 //! broadcasts that are not F3411 but that a receiver hears beside it: the
-//! French beacon's TLVs ([`french`]).
+//! French beacon's TLVs ([`french`]) and DJI DroneID's records ([`dji`]).
 //!
 //! Every module here is also reachable at the crate root (`ridx::location`,
 //! `ridx::pack`, …), and so are the types a user starts from.
@@ -11,6 +11,7 @@ mod macros;
 
 pub mod auth;
 pub mod basic_id;
+pub mod dji;
 
 pub mod enums;
 pub mod error;

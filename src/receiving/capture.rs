@@ -225,13 +225,33 @@ pub struct CapturedFrame {
     pub data: Vec<u8>,
     /// What [`sniffer::parse_remote_id`] found.
     pub outcome: Outcome,
+    /// Wi-Fi: a French or DJI vendor IE in the frame, beside or without
+    /// F3411 ([`wifi::find_vendor_broadcast`]).
+    pub vendor: Option<VendorInfo>,
+}
+
+/// A French or DJI vendor IE of a captured frame: [`wifi::VendorBroadcast`]
+/// without the borrow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VendorInfo {
+    /// French or DJI.
+    pub format: wifi::VendorFormat,
+    /// The transmitter (A2).
+    pub address: [u8; 6],
+    /// The management frame it came in.
+    pub subtype: wifi::ManagementSubtype,
+    /// Whether the FCS passed, when the capture kept it.
+    pub crc_ok: Option<bool>,
+    body_start: usize,
+    body_len: usize,
 }
 
 impl CapturedFrame {
     /// Builds a frame from its bytes, running the transport parsers.
     pub fn new(frame: u64, time: Option<f64>, link_type: u32, original_len: u32, data: Vec<u8>) -> Self {
         let outcome = classify(link_type, &data);
-        CapturedFrame { frame, time, link_type, original_len, data, outcome }
+        let vendor = find_vendor(link_type, &data);
+        CapturedFrame { frame, time, link_type, original_len, data, outcome, vendor }
     }
 
     /// The Remote ID frame, borrowing the payload from [`CapturedFrame::data`].
@@ -251,6 +271,39 @@ impl CapturedFrame {
             _ => None,
         }
     }
+}
+
+impl CapturedFrame {
+    /// The French or DJI vendor IE, borrowing its body from [`CapturedFrame::data`].
+    pub fn vendor_broadcast(&self) -> Option<wifi::VendorBroadcast<'_>> {
+        let info = self.vendor?;
+        let body = self.data.get(info.body_start..info.body_start + info.body_len)?;
+        Some(wifi::VendorBroadcast { format: info.format, address: info.address, subtype: info.subtype, body })
+    }
+}
+
+fn find_vendor(link_type: u32, data: &[u8]) -> Option<VendorInfo> {
+    let (ieee80211, crc_ok) = match LinkType::from_u32(link_type)? {
+        LinkType::Ieee80211 => (data, None),
+        LinkType::Ieee80211Radiotap => {
+            let (info, frame) = radiotap::parse(data).ok()?;
+            (frame, info.fcs_ok)
+        }
+        _ => return None,
+    };
+    let found = wifi::find_vendor_broadcast(ieee80211).ok()??;
+    let body_start = (found.body.as_ptr() as usize).wrapping_sub(data.as_ptr() as usize);
+    if data.get(body_start..body_start + found.body.len()) != Some(found.body) {
+        return None;
+    }
+    Some(VendorInfo {
+        format: found.format,
+        address: found.address,
+        subtype: found.subtype,
+        crc_ok,
+        body_start,
+        body_len: found.body.len(),
+    })
 }
 
 fn classify(link_type: u32, data: &[u8]) -> Outcome {

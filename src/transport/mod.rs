@@ -85,6 +85,14 @@ pub enum Transport {
     WifiBeacon,
     /// Wi-Fi Neighbor Awareness Networking Service Discovery Frame: a message pack.
     WifiNan,
+    /// Wi-Fi beacon with the French electronic-signalling vendor IE (OUI
+    /// 6A:5C:35): not F3411. A receiver turns its TLVs into F3411 messages
+    /// (`crate::french`) to track it; there is no message counter.
+    WifiFrench,
+    /// Wi-Fi beacon with DJI's DroneID vendor IE (OUI 26:37:12): not F3411.
+    /// A receiver turns its records into F3411 messages (`crate::dji`);
+    /// the record's sequence number is not a message counter.
+    WifiDji,
 }
 
 impl Transport {
@@ -95,12 +103,20 @@ impl Transport {
             Transport::BleExtended => "ble_extended",
             Transport::WifiBeacon => "wifi_beacon",
             Transport::WifiNan => "wifi_nan",
+            Transport::WifiFrench => "wifi_french",
+            Transport::WifiDji => "wifi_dji",
         }
     }
 
     /// True when the payload is a message pack rather than one message.
     pub const fn carries_pack(self) -> bool {
         !matches!(self, Transport::BleLegacy)
+    }
+
+    /// True when the frame carries an F3411 message counter (every
+    /// transport but the French and DJI beacons, which have none).
+    pub const fn has_counter(self) -> bool {
+        !matches!(self, Transport::WifiFrench | Transport::WifiDji)
     }
 }
 

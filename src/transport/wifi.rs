@@ -402,6 +402,132 @@ fn parse_element_body<'a>(
     Ok(WifiFrame::Other)
 }
 
+/// OUI of the French electronic-signalling vendor IE (SGDSN).
+pub const FRENCH_OUI: [u8; 3] = [0x6A, 0x5C, 0x35];
+/// OUI type of the French vendor IE.
+pub const FRENCH_OUI_TYPE: u8 = 0x01;
+/// DJI's OUI in the DroneID vendor IE.
+pub const DJI_OUI: [u8; 3] = [0x26, 0x37, 0x12];
+
+/// A broadcast that is not F3411 but rides in a vendor IE of the same
+/// management frames.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VendorFormat {
+    /// French electronic signalling: `DD len 6A 5C 35 01 TLVs` (`crate::french`).
+    FrenchRemoteId,
+    /// DJI DroneID: `DD len 26 37 12 vendor-type …` (`crate::dji`).
+    DjiDroneId,
+}
+
+impl VendorFormat {
+    /// The transport the tracker files it under.
+    pub const fn transport(self) -> Transport {
+        match self {
+            VendorFormat::FrenchRemoteId => Transport::WifiFrench,
+            VendorFormat::DjiDroneId => Transport::WifiDji,
+        }
+    }
+}
+
+/// A French or DJI vendor IE found in a management frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VendorBroadcast<'a> {
+    /// Which format.
+    pub format: VendorFormat,
+    /// A2, the transmitter.
+    pub address: [u8; 6],
+    /// The management frame it came in.
+    pub subtype: ManagementSubtype,
+    /// French: the TLVs after `6A 5C 35 01`. DJI: everything after the OUI
+    /// (vendor type, two bytes, subcommand, record).
+    pub body: &'a [u8],
+}
+
+/// Finds a French or DJI vendor IE in an 802.11 management frame (no radio
+/// header), in any subtype [`ManagementSubtype`] names, beside or without an
+/// F3411 IE. Other frames give `Ok(None)`; lying element lengths are errors.
+pub fn find_vendor_broadcast(frame: &[u8]) -> Result<Option<VendorBroadcast<'_>>, TransportError> {
+    let mut reader = Reader::new(frame);
+    let [fc_type, fc_flags] = reader.array::<2>("802.11 frame control")?;
+    let Some(subtype) = ManagementSubtype::from_frame_control(fc_type) else {
+        return Ok(None);
+    };
+    if fc_flags & FC_PROTECTED != 0 {
+        return Ok(None);
+    }
+    let header_len = field::HEADER_SIZE + if fc_flags & FC_ORDER != 0 { field::HT_CONTROL_SIZE } else { 0 };
+    let (header, body) = frame.split_at_checked(header_len).ok_or(TransportError::Truncated {
+        what: "802.11 management header",
+        needed: header_len,
+        have: frame.len(),
+    })?;
+    let address = address_at(header, field::ADDRESS_2)?;
+    let mut elements = Reader::new(body);
+    let _fixed = elements.take(subtype.fixed_fields_len(), "management frame fixed fields")?;
+    while !elements.is_empty() {
+        let id = elements.u8("element ID")?;
+        let length = usize::from(elements.u8("element length")?);
+        if length > elements.remaining() {
+            return Err(TransportError::BadLength {
+                field: "element length",
+                value: length,
+                max: elements.remaining(),
+            });
+        }
+        let element = elements.take(length, "element")?;
+        let found = match element {
+            [a, b, c, FRENCH_OUI_TYPE, tlvs @ ..] if [*a, *b, *c] == FRENCH_OUI => {
+                Some((VendorFormat::FrenchRemoteId, tlvs))
+            }
+            [a, b, c, rest @ ..] if id == VENDOR_SPECIFIC_IE && [*a, *b, *c] == DJI_OUI => {
+                Some((VendorFormat::DjiDroneId, rest))
+            }
+            _ => None,
+        };
+        if id == VENDOR_SPECIFIC_IE
+            && let Some((format, body)) = found
+        {
+            return Ok(Some(VendorBroadcast { format, address, subtype, body }));
+        }
+    }
+    Ok(None)
+}
+
+/// Builds a French beacon as `frdid_wifi_build_beacon_frame` does: broadcast
+/// DA, SA = BSSID = `mac`, sequence 0, the TSF, `interval_tu`, capability
+/// 0x0420, the SSID (1–32 bytes), Supported Rates `01 01 8C`, then the vendor
+/// IE `DD L 6A 5C 35 01` and the TLVs (at most 251 bytes, so that L fits; the
+/// reference lets L wrap). No FCS.
+pub fn build_french_beacon(
+    mac: [u8; 6],
+    ssid: &[u8],
+    interval_tu: u16,
+    tsf: u64,
+    tlvs: &[u8],
+    out: &mut [u8],
+) -> Result<usize, TransportError> {
+    if ssid.is_empty() || ssid.len() > MAX_SSID_LEN {
+        return Err(TransportError::BadLength { field: "SSID length (1–32)", value: ssid.len(), max: MAX_SSID_LEN });
+    }
+    let vendor_len = FRENCH_OUI.len() + 1 + tlvs.len();
+    let vendor_len_byte = length_byte(vendor_len, "vendor IE length")?;
+    let needed = field::HEADER_SIZE + field::BEACON_FIXED_SIZE + 2 + ssid.len() + 3 + 2 + vendor_len;
+    let mut writer = Writer::new(out, needed)?;
+    put_management_header(&mut writer, FC_BEACON, BROADCAST, mac, mac)?;
+    writer.put(&tsf.to_le_bytes())?;
+    writer.u16_le(interval_tu)?;
+    writer.u16_le(CAPABILITY)?;
+    writer.u8(SSID_IE)?;
+    writer.u8(length_byte(ssid.len(), "SSID length")?)?;
+    writer.put(ssid)?;
+    writer.put(&[SUPPORTED_RATES_IE, 1, SUPPORTED_RATE_6_MBPS_BASIC])?;
+    writer.put(&[VENDOR_SPECIFIC_IE, vendor_len_byte])?;
+    writer.put(&FRENCH_OUI)?;
+    writer.u8(FRENCH_OUI_TYPE)?;
+    writer.put(tlvs)?;
+    Ok(writer.len())
+}
+
 /// Walks NAN attributes: `id (1) length (2, LE) body`, calling `visit` on each.
 fn walk_nan_attributes<'a>(
     attributes: &'a [u8],
@@ -827,6 +953,41 @@ mod tests {
         }
         assert_eq!(management_subtype(&[]), None);
         assert_eq!(ManagementSubtype::ProbeResponse.to_string(), "probe_response");
+    }
+
+    #[test]
+    fn french_beacon_is_the_reference_beacon_of_vector_b() {
+        // ../shared/design/C_API.md, "Beacon of B": mac 12 34 56 21 43 65, SSID "FRDID",
+        // interval 100, 71 bytes; the TSF (bytes 24..32) is the reference's clock, 0 here.
+        let tlvs = hex("01 01 01 04 04 FF CC 51 FF 05 04 00 E6 BA 22 07 02 FF FB");
+        let mac = [0x12, 0x34, 0x56, 0x21, 0x43, 0x65];
+        let mut expected = hex("80000000 ffffffffffff 123456214365 123456214365 0000 0000000000000000");
+        expected.extend_from_slice(&hex("6400 2004 0005 4652444944 01018C DD17 6A5C3501"));
+        expected.extend_from_slice(&tlvs);
+        assert_eq!(expected.len(), 71);
+        let mut out = [0u8; 128];
+        let n = build_french_beacon(mac, b"FRDID", 100, 0, &tlvs, &mut out).unwrap();
+        assert_eq!(&out[..n], &expected[..]);
+        let found = find_vendor_broadcast(&out[..n]).unwrap().unwrap();
+        assert_eq!(
+            (found.format, found.address, found.subtype),
+            (VendorFormat::FrenchRemoteId, mac, ManagementSubtype::Beacon)
+        );
+        assert_eq!(found.body, &tlvs[..]);
+        // Not F3411: parse_80211 sees no Remote ID in it.
+        assert_eq!(parse_80211(&out[..n]), Ok(WifiFrame::Other));
+        // In a probe response too; and beside an F3411 IE in the same beacon.
+        let mut probe = out[..n].to_vec();
+        probe[0] = 0x50;
+        assert_eq!(find_vendor_broadcast(&probe).unwrap().unwrap().subtype, ManagementSubtype::ProbeResponse);
+        let mut both = hex(BEACON);
+        both.extend_from_slice(&out[46..n]);
+        assert!(parse_remote_id(&both).unwrap().is_some());
+        assert_eq!(find_vendor_broadcast(&both).unwrap().unwrap().body, &tlvs[..]);
+        assert_eq!(find_vendor_broadcast(&hex(BEACON)), Ok(None));
+        let mut lying = out[..n].to_vec();
+        lying[47] = 0xFF; // the vendor IE length
+        assert!(find_vendor_broadcast(&lying).is_err());
     }
 
     #[test]

@@ -181,6 +181,10 @@ impl Transmitter {
     /// the bytes changed, and receptions whose counter went backwards within
     /// two seconds of the previous one (module docs).
     pub fn counter_anomalies(&self) -> (u32, u32) {
+        // The French and DJI beacons have no counter: the tracker is given 0.
+        if !self.transport.has_counter() {
+            return (0, 0);
+        }
         self.streams.iter().fold((0u32, 0u32), |(stuck, back), s| {
             (stuck.saturating_add(s.counter_stuck), back.saturating_add(s.counter_backsteps))
         })
@@ -220,6 +224,8 @@ pub(super) fn transmitter_key(transport: Transport, address: [u8; 6]) -> u64 {
         Transport::BleExtended => 1,
         Transport::WifiBeacon => 2,
         Transport::WifiNan => 3,
+        Transport::WifiFrench => 4,
+        Transport::WifiDji => 5,
     };
     // Two loads (4 + 2 address bytes), the index on top.
     u64::from(u32::from_le_bytes([a, b, c, d])) | u64::from(u16::from_le_bytes([e, f])) << 32 | u64::from(index) << 48
@@ -232,5 +238,8 @@ pub(super) fn sibling(transport: Transport) -> Transport {
         Transport::BleExtended => Transport::BleLegacy,
         Transport::WifiBeacon => Transport::WifiNan,
         Transport::WifiNan => Transport::WifiBeacon,
+        // The French and DJI beacons come from a Wi-Fi chip that may send the
+        // F3411 beacon too, from the same address.
+        Transport::WifiFrench | Transport::WifiDji => Transport::WifiBeacon,
     }
 }
