@@ -5,7 +5,10 @@ pub mod dji;
 pub mod figures;
 pub mod hex;
 pub mod input;
+#[cfg(feature = "pcap")]
+pub mod interface;
 pub mod json_input;
+pub mod live;
 pub mod study;
 pub mod vendor;
 

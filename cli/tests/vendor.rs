@@ -57,9 +57,15 @@ fn write(name: &str, bytes: &[u8]) -> PathBuf {
     path
 }
 
+/// Runs ridx; its JSON lines (with --aircraft, only the aircraft lines, not the scene line after them).
 fn ridx(args: &[&str], file: &Path) -> (Vec<Value>, bool, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_ridx")).args(args).arg(file).output().unwrap();
-    let lines = String::from_utf8(out.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str::<Value>(l).unwrap())
+        .filter(|l| !args.contains(&"--aircraft") || l.get("transmitters").is_some())
+        .collect();
     (lines, out.status.success(), String::from_utf8_lossy(&out.stderr).into_owned())
 }
 
