@@ -1,6 +1,7 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod dji;
 pub mod figures;
 pub mod hex;
 pub mod input;
@@ -11,6 +12,7 @@ pub mod live;
 #[cfg(feature = "mqtt")]
 pub mod mqtt;
 pub mod study;
+pub mod vendor;
 
 use serde_json::{Value, json};
 use std::string::{String, ToString};
