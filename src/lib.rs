@@ -39,6 +39,9 @@ pub mod trust;
 #[cfg(feature = "serde")]
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub use codec::json;
+#[cfg(feature = "json-lines")]
+#[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
+pub use codec::json_lines;
 pub use codec::{
     auth, basic_id, enums, error, extension, location, message, operator_id, pack, self_id, system, units, wire,
 };

@@ -2,18 +2,20 @@
 //! (feature `cli`).
 
 pub mod figures;
-pub mod hex;
 pub mod input;
-pub mod json_input;
 pub mod study;
 
-use serde_json::{Value, json};
 use std::string::{String, ToString};
 use std::vec::Vec;
 
-use ridx::json::{self as j, ErrorJson, MessageJson, MessagePackJson};
-use ridx::pack::{MessagePack, PackMode};
-use ridx::{EncodeError, Message, Payload, wire::until_nul};
+use ridx::Message;
+// The JSON lines themselves live in the library (ridx::json_lines), shared
+// with the web page; their names stay reachable here.
+pub use ridx::json_lines::{
+    self, EncodeErrorOrJson, address_text, aircraft_json, capture_line, decode_line, encode_line, error_line, hex,
+    input as json_input, message_from_json, payload_json, payload_value_json, text,
+};
+use ridx::json_lines::{SUMMARY_TYPES, messages_of_hex, messages_of_json, uas_id_text};
 
 pub mod trust;
 
@@ -79,172 +81,10 @@ pub fn examples() -> Vec<(&'static str, Vec<u8>)> {
     ]
 }
 
-/// `{"error": {...}}`, the error's keys in the documented order.
-pub fn error_line(error: ErrorJson) -> String {
-    #[derive(serde::Serialize)]
-    struct ErrorLine {
-        error: ErrorJson,
-    }
-    serde_json::to_string(&ErrorLine { error })
-        .unwrap_or_else(|_| r#"{"error":{"kind":"json","message":"unprintable error"}}"#.into())
-}
-
-/// The JSON of a decoded payload, fields in wire order.
-pub fn payload_json(payload: &Payload) -> String {
-    match payload {
-        Payload::Message(m) => serde_json::to_string(&MessageJson::from(m)),
-        Payload::Pack(p) => serde_json::to_string(&MessagePackJson::from(p)),
-    }
-    .unwrap_or_else(|e| error_line(ErrorJson::other("json", e.to_string())))
-}
-
-/// Decodes one hex input; returns the output line and whether it succeeded.
-pub fn decode_line(line: &str, strict: bool) -> (String, bool) {
-    let bytes = match hex::parse(line) {
-        Ok(bytes) => bytes,
-        Err(e) => return (error_line(ErrorJson::other("hex", e.message)), false),
-    };
-    let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
-    match decode_payload(&bytes, mode) {
-        Ok(payload) => (payload_json(&payload), true),
-        Err(e) => (error_line(ErrorJson::from(&e)), false),
-    }
-}
-
-/// A message, or a pack decoded in `mode`.
-fn decode_payload(bytes: &[u8], mode: PackMode) -> Result<Payload, ridx::DecodeError> {
-    match bytes.first() {
-        Some(b) if b >> 4 == 0xF => MessagePack::decode(bytes, mode).map(Payload::Pack),
-        _ => ridx::decode(bytes),
-    }
-}
-
-/// Why an encode input failed.
-enum Failure {
-    Json(String),
-    View(json_input::ViewError),
-    Encode(EncodeError),
-    Decode(ridx::DecodeError),
-}
-
-impl From<EncodeError> for Failure {
-    fn from(e: EncodeError) -> Self {
-        Failure::Encode(e)
-    }
-}
-
-fn failure_json(f: &Failure) -> ErrorJson {
-    match f {
-        Failure::Json(message) => ErrorJson::other("json", message.clone()),
-        Failure::View(e) => {
-            let mut j = ErrorJson::other("json", e.to_string());
-            j.field = e.field;
-            j
-        }
-        Failure::Encode(e) => ErrorJson::from(e),
-        Failure::Decode(e) => ErrorJson::from(e),
-    }
-}
-
-fn view<T: serde::de::DeserializeOwned>(v: &Value) -> Result<T, Failure> {
-    json_input::view(v).map_err(Failure::View)
-}
-
-/// A single message from its JSON.
-pub fn message_from_json(v: &Value) -> Result<Message, EncodeErrorOrJson> {
-    single(v).map_err(EncodeErrorOrJson)
-}
-
-/// The error of [`message_from_json`].
-pub struct EncodeErrorOrJson(Failure);
-
-impl EncodeErrorOrJson {
-    /// As JSON.
-    pub fn to_json(&self) -> ErrorJson {
-        failure_json(&self.0)
-    }
-}
-
-fn single(v: &Value) -> Result<Message, Failure> {
-    let tag = v.get("message_type").ok_or_else(|| Failure::Json("missing field `message_type`".into()))?;
-    Ok(match tag {
-        Value::String(name) => match name.as_str() {
-            "basic_id" => Message::BasicId((&view::<j::BasicIdJson>(v)?).try_into()?),
-            "location" => Message::Location((&view::<j::LocationJson>(v)?).try_into()?),
-            "authentication" => Message::Authentication((&view::<j::AuthenticationJson>(v)?).try_into()?),
-            "self_id" => Message::SelfId((&view::<j::SelfIdJson>(v)?).try_into()?),
-            "system" => Message::System((&view::<j::SystemJson>(v)?).try_into()?),
-            "operator_id" => Message::OperatorId((&view::<j::OperatorIdJson>(v)?).try_into()?),
-            "unmac_extension" => {
-                // The body is flattened into the view, where serde loses the
-                // path: read it on its own first so that its errors name the field.
-                view::<ridx::extension::ExtensionBody>(v)?;
-                Message::Extension((&view::<j::ExtensionJson>(v)?).try_into()?)
-            }
-            "message_pack" => return Err(Failure::Json("a message pack cannot be nested".into())),
-            other => return Err(Failure::Json(std::format!("unknown message_type {other:?}"))),
-        },
-        Value::Number(_) => Message::Reserved((&view::<j::ReservedJson>(v)?).try_into()?),
-        _ => return Err(Failure::Json("message_type must be a name or an integer".into())),
-    })
-}
-
-fn encode_value(v: &Value, strict: bool) -> Result<Vec<u8>, Failure> {
-    if v.get("message_type").and_then(Value::as_str) != Some("message_pack") {
-        return Ok(single(v)?.encode().to_vec());
-    }
-    let entries =
-        v.get("messages").and_then(Value::as_array).ok_or_else(|| Failure::Json("missing field `messages`".into()))?;
-    let version = match v.get("protocol_version") {
-        None => ridx::ProtocolVersion::default(),
-        Some(p) => ridx::ProtocolVersion::try_from_i64(p.as_i64().unwrap_or(-1))?,
-    };
-    let mut bytes = std::vec![0xF0 | version.code(), ridx::MESSAGE_SIZE as u8, entries.len().min(255) as u8];
-    for (index, entry) in entries.iter().enumerate() {
-        // An entry that did not decode is given back by its bytes.
-        if let (Some(_), Some(hex)) = (entry.get("error"), entry.get("hex").and_then(Value::as_str)) {
-            let raw: [u8; 25] = j::from_hex("hex", hex)?;
-            bytes.extend_from_slice(&raw);
-        } else {
-            let message = single(entry).map_err(|f| match f {
-                Failure::View(e) => Failure::View(e.within(&std::format!("messages[{index}]"))),
-                Failure::Json(e) => Failure::Json(std::format!("messages[{index}]: {e}")),
-                other => other,
-            })?;
-            bytes.extend_from_slice(&message.encode());
-        }
-    }
-    // The same rules a decoder applies: strict ones if asked, else 1–9 messages.
-    let mode = if strict { PackMode::Strict } else { PackMode::Lenient };
-    if entries.is_empty() {
-        return Err(Failure::Encode(EncodeError::BadPack {
-            index: None,
-            reason: ridx::PackError::MessageCount { count: 0 },
-        }));
-    }
-    MessagePack::decode(&bytes, mode).map_err(Failure::Decode)?;
-    Ok(bytes)
-}
-
-/// Encodes one JSON input; returns the output line and whether it succeeded.
-pub fn encode_line(line: &str, strict: bool) -> (String, bool) {
-    let result =
-        json_input::parse(line).map_err(|e| Failure::Json(e.to_string())).and_then(|v| encode_value(&v, strict));
-    match result {
-        Ok(bytes) => (j::hex(&bytes), true),
-        Err(f) => (error_line(failure_json(&f)), false),
-    }
-}
-
-/// Text of a NUL-padded field, for tables.
-pub fn text(bytes: &[u8]) -> String {
-    j::latin1(until_nul(bytes))
-}
-
 /// `ridx sizes`: the payload and air-time budget of every transport and
 /// format at each Δt, as a text table or JSON.
 pub fn sizes(intervals_s: &[f64], as_json: bool) -> Result<String, String> {
-    use ridx::sizes::{Format, Technology, Transport, budget, sustains};
+    use ridx::sizes::Format;
     for &dt in intervals_s {
         if !dt.is_finite() || dt <= 0.0 {
             return Err(std::format!("--interval {dt}: must be a positive number of seconds"));
@@ -257,33 +97,7 @@ pub fn sizes(intervals_s: &[f64], as_json: bool) -> Result<String, String> {
         out.push_str(&ridx::sizes::technologies_table(Format::Candidate2, intervals_s));
         return Ok(out);
     }
-    let mut budgets = Vec::new();
-    for &dt in intervals_s {
-        for transport in Transport::ALL {
-            for format in Format::ALL {
-                budgets.push(budget(transport, format, dt).map_err(|e| e.to_string())?);
-            }
-        }
-    }
-    let technologies: Vec<Value> = Technology::ALL
-        .iter()
-        .map(|&t| {
-            let per_interval: Vec<Value> = intervals_s
-                .iter()
-                .map(|&dt| {
-                    let mut row = serde_json::Map::new();
-                    row.insert("interval_s".into(), json!(dt));
-                    for f in Format::ALL {
-                        row.insert(f.name().into(), json!(sustains(t, f, dt)));
-                    }
-                    Value::Object(row)
-                })
-                .collect();
-            json!({"technology": t, "name": t.name(), "range_m": t.range_m(),
-                   "min_interval_s": t.min_interval_s(), "sustains": per_interval})
-        })
-        .collect();
-    Ok(json!({"budgets": budgets, "technologies": technologies}).to_string())
+    json_lines::sizes_json(intervals_s)
 }
 
 /// One aircraft's messages from a command-line argument: hex of a pack, hex
@@ -339,95 +153,22 @@ fn read_standard_input(limit: u64) -> Result<String, String> {
     })
 }
 
-/// The messages of JSON text from `source`: an array, one object per line,
-/// or a pack object, each encoded and decoded again.
-fn messages_of_json(source: &str, text: &str) -> Result<Vec<Message>, String> {
-    let values: Vec<Value> = match json_input::parse(text) {
-        Ok(Value::Array(items)) => items,
-        Ok(v) => std::vec![v],
-        Err(_) => text
-            .lines()
-            .filter(|l| !l.trim().is_empty())
-            .map(json_input::parse)
-            .collect::<Result<_, _>>()
-            .map_err(|e| std::format!("{source}: {e}"))?,
-    };
-    let mut messages = Vec::new();
-    for v in values {
-        let bytes = encode_value(&v, false).map_err(|f| std::format!("{source}: {}", failure_json(&f).message))?;
-        messages.extend(messages_of(&bytes).map_err(|e| std::format!("{source}: {e}"))?);
-    }
-    Ok(messages)
-}
-
-/// The messages of hex separated by commas or line breaks, from `source`
-/// (standard input), or from an argument that is not a file.
-fn messages_of_hex(source: Option<&str>, text: &str) -> Result<Vec<Message>, String> {
-    let mut messages = Vec::new();
-    for part in text.split([',', '\n']).map(str::trim).filter(|p| !p.is_empty()) {
-        let bytes = hex::parse(part).map_err(|e| match source {
-            Some(source) => std::format!("{source}: {part:?} is not hex ({e})"),
-            None => std::format!("{part:?} is neither a file nor hex ({e})"),
-        })?;
-        messages.extend(messages_of(&bytes).map_err(|e| std::format!("{part}: {e}"))?);
-    }
-    Ok(messages)
-}
-
-fn messages_of(bytes: &[u8]) -> Result<Vec<Message>, ridx::DecodeError> {
-    Ok(match ridx::decode(bytes)? {
-        Payload::Message(m) => std::vec![m],
-        Payload::Pack(p) => p.messages().collect(),
-    })
-}
-
 /// `ridx unmac A B`: the radius per profile for two aircraft, with its
 /// breakdown and whether their current positions violate it.
 pub fn unmac(a: &str, b: &str, interval_s: Option<f64>, as_json: bool) -> Result<String, String> {
-    use ridx::evaluation::messages::assemble;
-    use ridx::evaluation::projection::LocalFrame;
-    use ridx::evaluation::{Parameters, Profile, distance_m, pair_radius};
-    let mut params = Parameters::default();
-    if let Some(dt) = interval_s {
-        if !dt.is_finite() || dt <= 0.0 {
-            return Err(std::format!("--interval {dt}: must be a positive number of seconds"));
-        }
-        params.default_interval_s = dt;
-    }
     let (ma, mb) = pair_messages(a, b)?;
-    let first_location = ma.iter().find_map(|m| match m {
-        Message::Location(l) => Some(*l),
-        _ => None,
-    });
-    let reference = first_location.ok_or("aircraft A has no Location message")?;
-    let frame = LocalFrame::new(reference.latitude().degrees(), reference.longitude().degrees())
-        .ok_or("aircraft A's Location is not a valid latitude/longitude")?;
-    let sa = assemble(&ma, &frame, None).ok_or("aircraft A has no usable Location message")?;
-    let sb = assemble(&mb, &frame, None).ok_or("aircraft B has no usable Location message")?;
-    let distance = distance_m(&sa.state, &sb.state);
-    let order = Profile::REPORT_ORDER;
-    let radii: Vec<_> = order.iter().map(|&p| pair_radius(p, &sa.state, &sb.state, &params)).collect();
+    let pair = json_lines::pair_radii(&ma, &mb, interval_s)?;
     if as_json {
-        let mut profiles = serde_json::Map::new();
-        for r in &radii {
-            profiles.insert(
-                r.profile.as_str().into(),
-                json!({"radius_m": r.radius_m, "airframe_m": r.airframe_m, "localization_m": r.localization_m,
-                       "mobility_m": r.mobility_m, "violated": r.is_violated_by(distance)}),
-            );
-        }
-        return Ok(json!({
-            "distance_m": distance,
-            "extension": {"a": sa.extension.as_str(), "b": sb.extension.as_str()},
-            "profiles": profiles,
-        })
-        .to_string());
+        return Ok(json_lines::pair_radii_json(&pair));
     }
     use core::fmt::Write as _;
     let mut out = String::new();
-    let _ =
-        writeln!(out, "distance {distance:.2} m; extension A: {}, B: {}", sa.extension.as_str(), sb.extension.as_str());
-    radius_table(&mut out, &radii, distance);
+    let _ = writeln!(
+        out,
+        "distance {:.2} m; extension A: {}, B: {}",
+        pair.distance_m, pair.extension[0], pair.extension[1]
+    );
+    radius_table(&mut out, &pair.radii, pair.distance_m);
     Ok(out)
 }
 
@@ -456,103 +197,6 @@ pub fn radius_table<'a>(
             if r.is_violated_by(distance_m) { "yes" } else { "no" }
         );
     }
-}
-
-/// Decodes a received payload as `ridx decode` does (a pack in lenient
-/// mode): the JSON of the message or pack, or `{"error": …}`.
-pub fn payload_value_json(payload: &[u8]) -> String {
-    match decode_payload(payload, PackMode::Lenient) {
-        Ok(payload) => payload_json(&payload),
-        Err(e) => error_line(ErrorJson::from(&e)),
-    }
-}
-
-/// `aa:bb:cc:dd:ee:ff`.
-pub fn address_text(address: &[u8; 6]) -> String {
-    let [a, b, c, d, e, f] = address;
-    std::format!("{a:02x}:{b:02x}:{c:02x}:{d:02x}:{e:02x}:{f:02x}")
-}
-
-fn json_number(value: Option<f64>) -> String {
-    value.filter(|v| v.is_finite()).and_then(|v| serde_json::to_string(&v).ok()).unwrap_or_else(|| "null".into())
-}
-
-/// One line of `ridx capture`: `frame`, `time`, `transport`, `address`,
-/// `counter`, `crc_ok`, `hex`, `message`, in that order. None when the
-/// packet carries no Remote ID.
-pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
-    let frame = packet.remote_id()?;
-    let crc_ok = match frame.crc_ok {
-        Some(true) => "true",
-        Some(false) => "false",
-        None => "null",
-    };
-    Some(std::format!(
-        r#"{{"frame":{},"time":{},"transport":"{}","address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
-        packet.frame,
-        json_number(packet.time),
-        frame.transport,
-        address_text(&frame.address),
-        frame.counter,
-        crc_ok,
-        j::hex(frame.payload),
-        payload_value_json(frame.payload),
-    ))
-}
-
-/// The message types of the summary, with short names for the table.
-const SUMMARY_TYPES: [(ridx::MessageType, &str, &str); 6] = [
-    (ridx::MessageType::BasicId, "basic_id", "B"),
-    (ridx::MessageType::Location, "location", "L"),
-    (ridx::MessageType::Authentication, "authentication", "A"),
-    (ridx::MessageType::SelfId, "self_id", "S"),
-    (ridx::MessageType::System, "system", "Y"),
-    (ridx::MessageType::OperatorId, "operator_id", "O"),
-];
-
-fn uas_id_text(basic_id: &ridx::BasicId) -> String {
-    if basic_id.id_type().is_text() { j::latin1(basic_id.uas_id_text()) } else { j::hex(&basic_id.uas_id().0) }
-}
-
-/// `ridx capture --aircraft --json`: one JSON object per aircraft.
-pub fn aircraft_json(aircraft: &ridx::tracker::Aircraft) -> String {
-    use ridx::tracker::Received;
-    let basic_ids: Vec<Value> =
-        aircraft.basic_ids().map(|(b, _)| json!(MessageJson::from(&Message::BasicId(*b)))).collect();
-    let transmitters: Vec<Value> = aircraft
-        .transmitters()
-        .iter()
-        .map(|t| {
-            json!({"transport": t.transport().as_str(), "address": address_text(&t.address()),
-                   "first_seen": t.seen().0, "last_seen": t.seen().1, "duplicates": t.duplicates()})
-        })
-        .collect();
-    let position = aircraft.location().map(|(l, received)| {
-        json!({"latitude": l.latitude().degrees(), "longitude": l.longitude().degrees(),
-               "altitude_geo": l.altitude_geo().metres(), "altitude_baro": l.altitude_baro().metres(),
-               "height": l.height().metres(), "time": received.time})
-    });
-    let mut counts = serde_json::Map::new();
-    let mut intervals = serde_json::Map::new();
-    for (message_type, name, _) in SUMMARY_TYPES {
-        counts.insert(name.into(), json!(aircraft.count(message_type)));
-        intervals.insert(name.into(), json!(aircraft.observed_interval(message_type).map(|s| s * 1000.0)));
-    }
-    counts.insert("unmac_extension".into(), json!(aircraft.extension_count()));
-    intervals.insert("unmac_extension".into(), json!(aircraft.observed_extension_interval().map(|s| s * 1000.0)));
-    let extension = aircraft.latest_extension().map(|Received { message, time, .. }| {
-        json!({"message": MessageJson::from(message), "time": time, "paired": aircraft.paired_extension().is_some()})
-    });
-    let authentication = aircraft
-        .authentication()
-        .map(|a| json!({"auth_type": a.auth_type.code(), "timestamp": a.timestamp.0, "hex": j::hex(&a.data)}));
-    json!({
-        "aircraft": aircraft.id().0, "basic_ids": basic_ids, "transmitters": transmitters,
-        "first_seen": aircraft.seen().0, "last_seen": aircraft.seen().1, "position": position,
-        "counts": counts, "duplicates": aircraft.duplicates(), "intervals_ms": intervals,
-        "extension": extension, "authentication": authentication,
-    })
-    .to_string()
 }
 
 /// `ridx capture --aircraft`: a text table, one row per aircraft.

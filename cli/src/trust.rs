@@ -4,16 +4,18 @@
 //! trust level and overridden inputs.
 
 use ridx::Message;
-use ridx::evaluation::overrides::{Overrides, apply_policy, trusted_pair_radius};
+use ridx::evaluation::overrides::{apply_policy, trusted_pair_radius};
 use ridx::evaluation::projection::LocalFrame;
 use ridx::evaluation::{Parameters, Policy, Profile, distance_m};
 use ridx::tracker::{Aircraft, Tracker};
 use ridx::transport::{RemoteIdFrame, Transport};
 use ridx::trust::drip::TrustedKeys;
-use ridx::trust::{Assessment, Finding, Trust};
-use serde_json::{Value, json};
+use ridx::trust::{Assessment, Trust};
+use serde_json::json;
 
-use crate::address_text;
+// The `trust` object lives in the library (ridx::json_lines::trust), shared
+// with the web page; its names stay reachable here.
+pub use ridx::json_lines::trust::{aircraft_json_with_trust, finding_json, overrides_json, trust_json};
 
 /// The checks with the keys of `path` (a key file, `ridx::trust::drip`), or none.
 pub fn trust_from_key_file(path: Option<&std::path::Path>) -> Result<Trust, String> {
@@ -26,70 +28,6 @@ pub fn trust_from_key_file(path: Option<&std::path::Path>) -> Result<Trust, Stri
 /// `--policy NAME`.
 pub fn policy_from_name(name: &str) -> Result<Policy, String> {
     Policy::from_name(name).ok_or_else(|| std::format!("--policy {name:?}: expected conservative or cooperative"))
-}
-
-fn number(v: f64) -> Value {
-    if v.is_finite() { json!(v) } else { Value::Null }
-}
-
-fn finding_json(f: &Finding) -> Value {
-    json!({
-        "check": f.check.as_str(), "severity": f.severity.as_str(), "value": number(f.value),
-        "limit": number(f.limit), "count": f.count, "time": number(f.time),
-        "address": f.address.map(|a| address_text(&a)),
-    })
-}
-
-fn overrides_json(overrides: &Overrides) -> Vec<Value> {
-    overrides
-        .iter()
-        .map(|o| {
-            json!({"input": o.input.as_str(), "claimed": number(o.claimed), "used": o.used.map(number),
-                   "reason": o.reason.as_str()})
-        })
-        .collect()
-}
-
-/// The `trust` object of one aircraft: verdict, reasons (findings above
-/// note), every finding, each transmitter's verdict, and under `policy` the
-/// claimed inputs it overrides.
-pub fn trust_json(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> Value {
-    let assessment = trust.assess(aircraft);
-    let reasons: Vec<&str> = assessment.reasons().map(|f| f.check.as_str()).collect();
-    let transmitters: Vec<Value> = (0..aircraft.transmitters().len())
-        .filter_map(|i| {
-            let t = aircraft.transmitters().get(i)?;
-            let a = trust.assess_transmitter(aircraft, i)?;
-            Some(json!({"transport": t.transport().as_str(), "address": address_text(&t.address()),
-                        "verdict": a.verdict.as_str(),
-                        "reasons": a.reasons().map(|f| f.check.as_str()).collect::<Vec<_>>()}))
-        })
-        .collect();
-    let overrides = judged_overrides(aircraft, &assessment, policy).map(|o| overrides_json(&o));
-    json!({
-        "verdict": assessment.verdict.as_str(), "reasons": reasons,
-        "findings": assessment.findings.iter().map(finding_json).collect::<Vec<_>>(),
-        "transmitters": transmitters, "policy": policy.as_str(), "overrides": overrides,
-    })
-}
-
-fn judged_overrides(aircraft: &Aircraft, assessment: &Assessment, policy: Policy) -> Option<Overrides> {
-    let (location, _) = aircraft.location()?;
-    let frame = LocalFrame::new(location.latitude().degrees(), location.longitude().degrees())?;
-    let (judged, _) = Trust::judge(aircraft, &frame, assessment)?;
-    Some(apply_policy(policy, &judged, &Parameters::default()).1)
-}
-
-/// `ridx capture --aircraft --json`: [`crate::aircraft_json`] with a `trust` object added.
-pub fn aircraft_json_with_trust(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> String {
-    let line = crate::aircraft_json(aircraft);
-    match serde_json::from_str::<Value>(&line) {
-        Ok(Value::Object(mut map)) => {
-            map.insert("trust".into(), trust_json(aircraft, trust, policy));
-            Value::Object(map).to_string()
-        }
-        _ => line,
-    }
 }
 
 /// `ridx capture --aircraft`: the verdict table that follows the aircraft table.

@@ -15,6 +15,9 @@ pub mod extension;
 #[cfg(feature = "serde")]
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub mod json;
+#[cfg(feature = "json-lines")]
+#[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
+pub mod json_lines;
 pub mod location;
 pub mod message;
 pub mod operator_id;

@@ -1,4 +1,4 @@
-//! JSON input for `ridx encode` and `ridx unmac`: duplicate keys refused,
+//! JSON input for `ridx encode`, `ridx unmac` and the web page: duplicate keys refused,
 //! and every type error prefixed with the path of the field at fault.
 //!
 //! serde_json keeps the last of two equal keys without a word, so
