@@ -43,12 +43,15 @@ pub use codec::json;
 #[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
 pub use codec::json_lines;
 pub use codec::{
-    auth, basic_id, enums, error, extension, location, message, operator_id, pack, self_id, system, units, wire,
+    auth, basic_id, enums, error, extension, french, location, message, operator_id, pack, self_id, system, units, wire,
 };
 /// The uNMAC evaluator under its earlier name; [`evaluation`] is the same module.
 #[cfg(feature = "unmac")]
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub use evaluation as unmac;
+#[cfg(feature = "capture")]
+#[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
+pub use receiving::btsnoop;
 #[cfg(feature = "capture")]
 #[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
 pub use receiving::capture;
@@ -76,3 +79,25 @@ pub const MESSAGE_SIZE: usize = 25;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The Rust examples of the user guide (`docs/`, an mdBook), compiled and run
+/// as doctests, each page under the features its examples need.
+#[cfg(doctest)]
+mod guide {
+    #[doc = include_str!("../docs/codec.md")]
+    #[cfg(feature = "serde")]
+    struct Codec;
+    #[doc = include_str!("../docs/extension.md")]
+    struct Extension;
+    #[doc = include_str!("../docs/unmac.md")]
+    #[cfg(feature = "unmac")]
+    struct Unmac;
+    #[doc = include_str!("../docs/receiving.md")]
+    #[cfg(feature = "alloc")]
+    struct Receiving;
+    #[doc = include_str!("../docs/trust.md")]
+    #[cfg(feature = "trust")]
+    struct Trust;
+    #[doc = include_str!("../docs/firmware.md")]
+    struct Firmware;
+}

@@ -3,6 +3,9 @@
 
 pub mod figures;
 pub mod input;
+#[cfg(feature = "pcap")]
+pub mod interface;
+pub mod live;
 pub mod study;
 
 use std::string::{String, ToString};

@@ -13,9 +13,11 @@ use ridx::trust::drip::TrustedKeys;
 use ridx::trust::{Assessment, Trust};
 use serde_json::json;
 
+use crate::address_text;
+
 // The `trust` object lives in the library (ridx::json_lines::trust), shared
 // with the web page; its names stay reachable here.
-pub use ridx::json_lines::trust::{aircraft_json_with_trust, finding_json, overrides_json, trust_json};
+pub use ridx::json_lines::trust::{aircraft_json_with_trust, finding_json, overrides_json, scene_json, trust_json};
 
 /// The checks with the keys of `path` (a key file, `ridx::trust::drip`), or none.
 pub fn trust_from_key_file(path: Option<&std::path::Path>) -> Result<Trust, String> {
@@ -34,7 +36,8 @@ pub fn policy_from_name(name: &str) -> Result<Policy, String> {
 pub fn trust_table<'a>(aircraft: impl Iterator<Item = &'a Aircraft>, trust: &Trust) -> String {
     use core::fmt::Write;
     let mut out = String::new();
-    let _ = writeln!(out, "{:<4} {:<14} reasons (check ×count: worst value / limit)", "#", "verdict");
+    let _ =
+        writeln!(out, "{:<4} {:<14} {:<40} reasons (check ×count: worst value / limit)", "#", "verdict", "compliance");
     for a in aircraft {
         let assessment = trust.assess(a);
         let reasons: Vec<String> = assessment
@@ -42,7 +45,40 @@ pub fn trust_table<'a>(aircraft: impl Iterator<Item = &'a Aircraft>, trust: &Tru
             .map(|f| std::format!("{} ×{}: {:.3} / {:.3}", f.check.as_str(), f.count, f.value, f.limit))
             .collect();
         let reasons = if reasons.is_empty() { "-".into() } else { reasons.join("; ") };
-        let _ = writeln!(out, "{:<4} {:<14} {}", a.id().0, assessment.verdict.as_str(), reasons);
+        let compliance: Vec<&str> = assessment.compliance.iter().map(|f| f.check.as_str()).collect();
+        let compliance = if compliance.is_empty() { "-".into() } else { compliance.join(",") };
+        let _ = writeln!(out, "{:<4} {:<14} {:<40} {}", a.id().0, assessment.verdict.as_str(), compliance, reasons);
+    }
+    out
+}
+
+/// The scene's judgement as the lines that end `ridx capture --aircraft`.
+pub fn scene_table(tracker: &Tracker, trust: &Trust) -> String {
+    use core::fmt::Write;
+    let scene = trust.judge_scene(tracker);
+    let mut out = String::new();
+    let ids = |v: &[ridx::tracker::AircraftId]| v.iter().map(|id| id.0.to_string()).collect::<Vec<_>>().join(",");
+    if scene.alarms.is_empty() {
+        out.push_str("scene: no alarm\n");
+    }
+    for a in &scene.alarms {
+        let _ = writeln!(out, "scene alarm {} ×{}: aircraft {}", a.kind.as_str(), a.count, ids(&a.aircraft));
+    }
+    let _ = writeln!(
+        out,
+        "scene plausible: {}",
+        if scene.plausible.is_empty() { "-".into() } else { ids(&scene.plausible) }
+    );
+    for s in tracker.shared_transmitters() {
+        let _ = writeln!(
+            out,
+            "transmitter {} {}: {} UAS IDs, aircraft {}, {} messages unattributed",
+            s.transport,
+            address_text(&s.address),
+            s.announced,
+            ids(&s.aircraft),
+            s.unattributed
+        );
     }
     out
 }

@@ -10,7 +10,7 @@ use super::address_text;
 use crate::evaluation::overrides::{Overrides, apply_policy};
 use crate::evaluation::projection::LocalFrame;
 use crate::evaluation::{Parameters, Policy};
-use crate::tracker::Aircraft;
+use crate::tracker::{Aircraft, Tracker};
 use crate::trust::{Assessment, Finding, Trust};
 
 fn number(v: f64) -> Value {
@@ -48,7 +48,7 @@ pub fn trust_json(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> Value {
             let t = aircraft.transmitters().get(i)?;
             let a = trust.assess_transmitter(aircraft, i)?;
             Some(json!({"transport": t.transport().as_str(), "address": address_text(&t.address()),
-                        "verdict": a.verdict.as_str(),
+                        "verdict": a.verdict.as_str(), "identities": t.identities().max(1),
                         "reasons": a.reasons().map(|f| f.check.as_str()).collect::<Vec<_>>()}))
         })
         .collect();
@@ -57,6 +57,8 @@ pub fn trust_json(aircraft: &Aircraft, trust: &Trust, policy: Policy) -> Value {
         "verdict": assessment.verdict.as_str(), "reasons": reasons,
         "findings": assessment.findings.iter().map(finding_json).collect::<Vec<_>>(),
         "transmitters": transmitters, "policy": policy.as_str(), "overrides": overrides,
+        "compliance": assessment.compliance.iter().map(|f| f.check.as_str()).collect::<Vec<_>>(),
+        "claims_refused": assessment.claims_refused,
     })
 }
 
@@ -77,4 +79,30 @@ pub fn aircraft_json_with_trust(aircraft: &Aircraft, trust: &Trust, policy: Poli
         }
         _ => line,
     }
+}
+
+/// The scene's judgement as the JSON line that ends `ridx capture --aircraft --json`:
+/// `{"scene": {"alarms": [...], "plausible": [...], "shared_transmitters": [...], "unattributed": n}}`.
+pub fn scene_json(tracker: &Tracker, trust: &Trust) -> String {
+    let scene = trust.judge_scene(tracker);
+    let alarms: Vec<Value> = scene
+        .alarms
+        .iter()
+        .map(|a| {
+            json!({"alarm": a.kind.as_str(), "count": a.count, "time": number(a.time),
+                   "aircraft": a.aircraft.iter().map(|id| id.0).collect::<Vec<_>>()})
+        })
+        .collect();
+    let shared: Vec<Value> = tracker
+        .shared_transmitters()
+        .map(|s| {
+            json!({"transport": s.transport.as_str(), "address": address_text(&s.address), "identities": s.announced,
+                   "unattributed": s.unattributed, "aircraft": s.aircraft.iter().map(|id| id.0).collect::<Vec<_>>()})
+        })
+        .collect();
+    json!({"scene": {
+        "alarms": alarms, "plausible": scene.plausible.iter().map(|id| id.0).collect::<Vec<_>>(),
+        "shared_transmitters": shared, "unattributed": tracker.stats().unattributed,
+    }})
+    .to_string()
 }
