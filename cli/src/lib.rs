@@ -4,7 +4,10 @@
 pub mod figures;
 pub mod hex;
 pub mod input;
+#[cfg(feature = "pcap")]
+pub mod interface;
 pub mod json_input;
+pub mod live;
 pub mod study;
 
 use serde_json::{Value, json};
@@ -487,14 +490,25 @@ pub fn capture_line(packet: &ridx::capture::CapturedFrame) -> Option<String> {
         Some(false) => "false",
         None => "null",
     };
+    // Wi-Fi beacon mode: which management frame carried the vendor IE.
+    let (subtype, rssi) = match packet.outcome {
+        ridx::capture::Outcome::RemoteId(info) => (
+            info.wifi_subtype.map(|s| std::format!(r#","subtype":"{s}""#)).unwrap_or_default(),
+            // HCI logs (btsnoop): the RSSI the controller reported.
+            info.rssi_dbm.map(|r| std::format!(r#","rssi_dbm":{r}"#)).unwrap_or_default(),
+        ),
+        _ => (String::new(), String::new()),
+    };
     Some(std::format!(
-        r#"{{"frame":{},"time":{},"transport":"{}","address":"{}","counter":{},"crc_ok":{},"hex":"{}","message":{}}}"#,
+        r#"{{"frame":{},"time":{},"transport":"{}"{},"address":"{}","counter":{},"crc_ok":{}{},"hex":"{}","message":{}}}"#,
         packet.frame,
         json_number(packet.time),
         frame.transport,
+        subtype,
         address_text(&frame.address),
         frame.counter,
         crc_ok,
+        rssi,
         j::hex(frame.payload),
         payload_value_json(frame.payload),
     ))
