@@ -12,12 +12,26 @@ use std::path::{Path, PathBuf};
 /// table is drawn in `docs/architecture.md`; change both together.
 const ALLOWED: &[(&str, &[&str])] = &[
     ("codec", &[]),
-    ("transport", &[]),
+    ("transport", &["codec"]),
     ("receiving", &["codec", "transport"]),
     ("evaluation", &["codec"]),
-    ("trust", &["codec", "receiving", "evaluation"]),
+    ("trust", &["codec", "transport", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
 ];
+
+/// Files that use more than their layer may, each with the layers it uses
+/// beyond its own and why. The same list is in `docs/architecture.md`; an
+/// exception no longer needed fails `every_exception_is_still_needed`.
+const EXCEPTIONS: &[(&str, &[&str], &str)] = &[(
+    "src/receiving/live.rs",
+    &["evaluation", "trust"],
+    "the live receiver judges (trust) and evaluates (evaluation) what the tracker holds: it sits above both, \
+     while trust uses receiving's tracker; its place is a layer of its own above trust",
+)];
+
+fn exception(file: &str, to: &str) -> bool {
+    EXCEPTIONS.iter().any(|(f, layers, _)| *f == file && layers.contains(&to))
+}
 
 fn src() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
@@ -272,12 +286,27 @@ fn every_layer_uses_only_the_layers_beneath_it() {
     let mut forbidden = Vec::new();
     for (layer, allowed) in ALLOWED {
         for edge in &edges[layer] {
-            if edge.to != *layer && !allowed.contains(&edge.to) {
+            if edge.to != *layer && !allowed.contains(&edge.to) && !exception(&edge.file, edge.to) {
                 forbidden.push(format!("{}:{}: {layer} uses {}: `{}`", edge.file, edge.line, edge.to, edge.text));
             }
         }
     }
     assert!(forbidden.is_empty(), "edges the architecture does not allow:\n{}", forbidden.join("\n"));
+}
+
+#[test]
+fn every_exception_is_still_needed() {
+    let root = Root::read();
+    let edges = edges(&root);
+    for (file, layers, why) in EXCEPTIONS {
+        assert!(!why.is_empty());
+        for to in *layers {
+            assert!(
+                edges.values().flatten().any(|e| e.file == *file && e.to == *to),
+                "{file} no longer uses {to}: take it out of EXCEPTIONS and docs/architecture.md"
+            );
+        }
+    }
 }
 
 /// The table is the code's, not a wish: every allowed edge is used today
