@@ -28,6 +28,11 @@ pub mod codec;
 #[cfg(feature = "unmac")]
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub mod evaluation;
+/// The JSON lines every front end prints and reads (feature `json-lines`),
+/// on top of every layer: it renders what each one gives.
+#[cfg(feature = "json-lines")]
+#[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
+pub mod json_lines;
 pub mod receiving;
 #[cfg(feature = "study")]
 pub mod study;
@@ -39,9 +44,6 @@ pub mod trust;
 #[cfg(feature = "serde")]
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub use codec::json;
-#[cfg(feature = "json-lines")]
-#[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
-pub use codec::json_lines;
 pub use codec::{
     auth, basic_id, dji, enums, error, extension, french, location, message, operator_id, pack, self_id, system, units,
     wire,

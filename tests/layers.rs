@@ -17,6 +17,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("evaluation", &["codec"]),
     ("trust", &["codec", "transport", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
+    ("json_lines", &["codec", "transport", "receiving", "evaluation", "trust"]),
 ];
 
 fn src() -> PathBuf {
