@@ -638,6 +638,32 @@ mod tests {
         assert!(f3411.system.is_some());
     }
 
+    /// A real OcuSync DroneID payload, demodulated and published as hex in a
+    /// public MATLAB decoding script (`hex_known`; tests/data/README.md). Its
+    /// CRC was computed by whoever captured it, not here.
+    const PUBLISHED_OCUSYNC: &str = "5810024D00071D334E33424A393430313230344A44000000000000000000003E00000000000700FAFF2BDC371CC3509C010000CB225500CCCE5C0000000000000000003A133139383835373531313131373735323332303000F438";
+
+    #[test]
+    fn published_ocusync_payload() {
+        let bytes: Vec<u8> = (0..PUBLISHED_OCUSYNC.len())
+            .step_by(2)
+            .map(|i| u8::from_str_radix(&PUBLISHED_OCUSYNC[i..i + 2], 16).unwrap())
+            .collect();
+        let payload = OcuSyncPayload::decode_checked(&bytes).unwrap();
+        assert_eq!((payload.packet_len, payload.crc_received), (0x58, 0x38F4));
+        let t = payload.telemetry;
+        assert_eq!((t.version, t.sequence, t.state), (2, 77, 0x1D07));
+        assert_eq!(t.serial_number(), b"3N3BJ9401204JD");
+        assert_eq!((t.product_type, t.uuid_len, t.uuid()), (58, 19, &b"1988575111177523200"[..])); // 58: Mavic Air 2
+        assert_eq!((t.altitude_raw, t.height_raw, t.velocity_raw), (62, 0, [0, 7, -6]));
+        let VersionFields::V2 { gps_time_ms, app_latitude, app_longitude, .. } = t.version_fields else { panic!("v2") };
+        assert_eq!(gps_time_ms, 1_770_881_489_975);
+        assert!((app_latitude.degrees() - 31.968).abs() < 0.001 && (app_longitude.degrees() - 34.849).abs() < 0.001);
+        // No GPS fix on the aircraft (flag 0x40 clear, position 0/0): no Location.
+        assert_eq!((t.latitude.0, t.longitude.0), (0, 0));
+        assert!(t.as_f3411().location.is_none());
+    }
+
     fn ocusync(record: &[u8]) -> Vec<u8> {
         let mut payload = std::vec![0x58, 0x10];
         payload.extend_from_slice(record);
