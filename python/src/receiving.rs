@@ -9,9 +9,9 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyString};
 use ridx::capture::CaptureReader;
 use ridx::evaluation::Policy;
-use ridx::receiving::live::{Live, LiveEvent};
 use ridx::tracker::FrameOutcome;
 use ridx::transport::{RemoteIdFrame, Transport, host};
+use ridx::trust::live::{Live, LiveEvent};
 
 use crate::codec::bytes_of;
 use crate::errors::CaptureError;
