@@ -28,6 +28,11 @@ pub mod codec;
 #[cfg(feature = "unmac")]
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub mod evaluation;
+/// The JSON lines every front end prints and reads (feature `json-lines`),
+/// on top of every layer: it renders what each one gives.
+#[cfg(feature = "json-lines")]
+#[cfg_attr(docsrs, doc(cfg(feature = "json-lines")))]
+pub mod json_lines;
 pub mod receiving;
 #[cfg(feature = "study")]
 pub mod study;
@@ -40,12 +45,16 @@ pub mod trust;
 #[cfg_attr(docsrs, doc(cfg(feature = "serde")))]
 pub use codec::json;
 pub use codec::{
-    auth, basic_id, enums, error, extension, location, message, operator_id, pack, self_id, system, units, wire,
+    auth, basic_id, dji, enums, error, extension, french, location, message, operator_id, pack, self_id, system, units,
+    wire,
 };
 /// The uNMAC evaluator under its earlier name; [`evaluation`] is the same module.
 #[cfg(feature = "unmac")]
 #[cfg_attr(docsrs, doc(cfg(feature = "unmac")))]
 pub use evaluation as unmac;
+#[cfg(feature = "capture")]
+#[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
+pub use receiving::btsnoop;
 #[cfg(feature = "capture")]
 #[cfg_attr(docsrs, doc(cfg(feature = "capture")))]
 pub use receiving::capture;

@@ -69,8 +69,10 @@ enum Command {
     /// Read a pcap / pcapng capture: one JSON line per Remote ID frame found,
     /// or one summary per aircraft with --aircraft.
     Capture {
-        /// The capture file (pcap or pcapng; radiotap/802.11, nRF Sniffer, BLE LL); `-` reads standard input.
+        /// The capture file (pcap or pcapng: radiotap/802.11, nRF Sniffer, BLE LL, HCI; or btsnoop: Android's HCI snoop log, `btmon -w`); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
+        // Without the pcap feature there is no --interface to stand in for the file
+        // (naming it anyway trips clap's debug assertions: every debug `ridx capture` panicked).
         #[cfg_attr(feature = "pcap", arg(required_unless_present = "interface"))]
         #[cfg_attr(not(feature = "pcap"), arg(required = true))]
         file: Option<std::path::PathBuf>,
@@ -123,6 +125,13 @@ enum Command {
     /// sensors heard, and print the observations (or, with --aircraft, the live events).
     #[cfg(feature = "mqtt")]
     Fuse(Box<FuseArgs>),
+    /// Decode DJI DroneID OcuSync payloads (91 bytes, hex, one per line, as the
+    /// NDSS 2023 receiver demodulates them): one JSON line each; a bad CRC is
+    /// reported and its record left out.
+    Dji {
+        /// The file of hex payloads (`-` reads standard input), or one payload's hex.
+        file: std::path::PathBuf,
+    },
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
     Simulate(Box<SimulateArgs>),
@@ -388,6 +397,7 @@ fn main() -> ExitCode {
         }
         #[cfg(feature = "mqtt")]
         Command::Fuse(args) => fuse(&args),
+        Command::Dji { file } => dji(&file),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut <Args as clap::CommandFactory>::command(), "ridx", &mut script);
@@ -462,6 +472,7 @@ fn capture(
     // is a regular file (where only the throughput matters).
     let flush_each = !cli::input::stdout_is_regular_file();
     let mut tracker = ridx::tracker::Tracker::new();
+    let mut vendor_ids = cli::vendor::VendorIdentities::default();
     let mut last_time = 0.0;
     let mut errors = 0u64;
     let mut failed = false;
@@ -486,17 +497,21 @@ fn capture(
         };
         tap(&packet);
         if by_aircraft {
+            last_time = packet.time.unwrap_or(last_time);
             if let Some(frame) = packet.remote_id() {
-                last_time = packet.time.unwrap_or(last_time);
                 tracker.receive_frame(last_time, &frame);
             }
-        } else if let Some(line) = cli::capture_line(&packet)
-            && let Err(e) = writeln!(out, "{line}").and_then(|()| if flush_each { out.flush() } else { Ok(()) })
-        {
-            if e.kind() == std::io::ErrorKind::BrokenPipe {
-                return ExitCode::SUCCESS;
+            // French and DJI vendor IEs: their aircraft beside the F3411 ones.
+            vendor_ids.track(&mut tracker, last_time, &packet);
+        } else {
+            for line in [cli::capture_line(&packet), cli::vendor::capture_line(&packet)].into_iter().flatten() {
+                if let Err(e) = writeln!(out, "{line}").and_then(|()| if flush_each { out.flush() } else { Ok(()) }) {
+                    if e.kind() == std::io::ErrorKind::BrokenPipe {
+                        return ExitCode::SUCCESS;
+                    }
+                    return ExitCode::FAILURE;
+                }
             }
-            return ExitCode::FAILURE;
         }
     }
     if let Some(bar) = progress {
@@ -505,10 +520,16 @@ fn capture(
     let written = if !by_aircraft {
         Ok(())
     } else if json {
-        tracker.aircraft().try_for_each(|a| writeln!(out, "{}", cli::trust::aircraft_json_with_trust(a, trust, policy)))
+        tracker
+            .aircraft()
+            .try_for_each(|a| {
+                writeln!(out, "{}", vendor_ids.annotate(a, cli::trust::aircraft_json_with_trust(a, trust, policy)))
+            })
+            .and_then(|()| writeln!(out, "{}", cli::trust::scene_json(&tracker, trust)))
     } else {
         write!(out, "{}", cli::aircraft_table(tracker.aircraft()))
             .and_then(|()| write!(out, "{}", cli::trust::trust_table(tracker.aircraft(), trust)))
+            .and_then(|()| write!(out, "{}", cli::trust::scene_table(&tracker, trust)))
     };
     match written.and_then(|()| out.flush()) {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return ExitCode::FAILURE,
@@ -518,14 +539,64 @@ fn capture(
     if by_aircraft {
         let s = tracker.stats();
         eprintln!(
-            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges",
+            "ridx capture: {} aircraft; {} messages, {} duplicates, {} undecodable, {} bad-CRC frames ignored, {} merges, {} unattributed",
             tracker.len(),
             s.messages,
             s.duplicates,
             s.undecodable,
             s.bad_crc,
-            s.merges
+            s.merges,
+            s.unattributed
         );
+    }
+    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// `ridx dji FILE`: one JSON line per hex OcuSync payload; fails when a line
+/// does not decode or its CRC is bad (each is still reported).
+fn dji(path: &std::path::Path) -> ExitCode {
+    use std::io::Read;
+    /// At most 16 MiB of hex is read (some 90 000 payloads); more is refused, not buffered.
+    const LIMIT: u64 = 16 << 20;
+    let hex_argument = path.to_str().filter(|p| !path.exists() && ridx::json::parse_hex(p).is_some());
+    let mut source: Box<dyn Read> = if path == std::path::Path::new("-") {
+        Box::new(std::io::stdin().lock())
+    } else if let Some(hex) = hex_argument {
+        // Not a file but hex: one payload.
+        Box::new(std::io::Cursor::new(hex.as_bytes().to_vec()))
+    } else {
+        match std::fs::File::open(path) {
+            Ok(file) => Box::new(file),
+            Err(e) => {
+                eprintln!("ridx dji: {}: {e}", path.display());
+                return ExitCode::FAILURE;
+            }
+        }
+    };
+    let mut text = String::new();
+    match Read::take(&mut source, LIMIT + 1).read_to_string(&mut text) {
+        Ok(n) if n as u64 > LIMIT => {
+            eprintln!("ridx dji: {}: more than {LIMIT} bytes", path.display());
+            return ExitCode::FAILURE;
+        }
+        Ok(_) => {}
+        Err(e) => {
+            eprintln!("ridx dji: {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+    }
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut failed = false;
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
+        let value = cli::dji::ocusync_line(line);
+        failed |= value.get("error").is_some();
+        if writeln!(out, "{value}").is_err() {
+            return ExitCode::FAILURE;
+        }
+    }
+    if out.flush().is_err() {
+        return ExitCode::FAILURE;
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
@@ -831,6 +902,12 @@ fn finish_study(
         }
     }
     let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
-    eprintln!("ridx: wrote {}", names.join(", "));
-    print_text(&text)
+    if json {
+        // Standard output holds the JSON document alone.
+        eprintln!("ridx: wrote {}", names.join(", "));
+        print_text(&text)
+    } else {
+        // The table, then where the files went (the numbers at full precision, and the figures).
+        print_text(&format!("{text}\nwritten: {}\n", names.join(", ")))
+    }
 }

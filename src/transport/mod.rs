@@ -28,10 +28,12 @@
 //!
 //! | file | what it parses | pcap link type |
 //! |---|---|---|
-//! | [`ble`] | BLE link-layer packet from the Access Address; CRC-24; builders | — |
+//! | [`ble`] (a folder: packet, legacy, extended, CRC) | BLE link-layer packet from the Access Address; CRC-24; builders | — |
 //! | [`wifi`] | 802.11 beacon / NAN SDF / NAN sync beacon; builders | 105 (plain 802.11) |
 //! | [`radiotap`] | the radiotap header in front of an 802.11 frame | 127 |
 //! | [`sniffer`] | BLE pseudo-headers: nRF Sniffer, LE_LL_WITH_PHDR, LE_LL | 272, 256, 251 |
+//! | [`host`] | what a host stack hands a program: BLE advertising / service data, an 802.11 vendor element | — |
+//! | [`hci`] | HCI LE (Extended) Advertising Report events, as a host logs them | 201 (H4 with direction), 254 (Linux monitor) |
 //!
 //! # No-panic contract
 //!
@@ -53,6 +55,8 @@
 #![cfg_attr(not(test), deny(clippy::indexing_slicing, clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod ble;
+pub mod hci;
+pub mod host;
 pub mod radiotap;
 pub mod sizes;
 pub mod sniffer;
@@ -83,6 +87,14 @@ pub enum Transport {
     WifiBeacon,
     /// Wi-Fi Neighbor Awareness Networking Service Discovery Frame: a message pack.
     WifiNan,
+    /// Wi-Fi beacon with the French electronic-signalling vendor IE (OUI
+    /// 6A:5C:35): not F3411. A receiver turns its TLVs into F3411 messages
+    /// (`crate::french`) to track it; there is no message counter.
+    WifiFrench,
+    /// Wi-Fi beacon with DJI's DroneID vendor IE (OUI 26:37:12): not F3411.
+    /// A receiver turns its records into F3411 messages (`crate::dji`);
+    /// the record's sequence number is not a message counter.
+    WifiDji,
 }
 
 impl Transport {
@@ -93,12 +105,20 @@ impl Transport {
             Transport::BleExtended => "ble_extended",
             Transport::WifiBeacon => "wifi_beacon",
             Transport::WifiNan => "wifi_nan",
+            Transport::WifiFrench => "wifi_french",
+            Transport::WifiDji => "wifi_dji",
         }
     }
 
     /// True when the payload is a message pack rather than one message.
     pub const fn carries_pack(self) -> bool {
         !matches!(self, Transport::BleLegacy)
+    }
+
+    /// True when the frame carries an F3411 message counter (every
+    /// transport but the French and DJI beacons, which have none).
+    pub const fn has_counter(self) -> bool {
+        !matches!(self, Transport::WifiFrench | Transport::WifiDji)
     }
 }
 

@@ -25,6 +25,14 @@
 //! | 34 | 2 | capability (C writes 0x0420) |
 //! | 36 | … | IEs `id len body` |
 //!
+//! Probe responses have the beacon's body (Timestamp, Beacon Interval,
+//! Capability, elements: 802.11-2020 9.3.3.11), and Remote ID modules answer
+//! active scans with the same vendor IE they beacon. The vendor IE is read from
+//! every management frame whose body is fixed fields then elements
+//! ([`ManagementSubtype`]: beacon, probe response and request, (re)association
+//! request and response); the transport is still [`Transport::WifiBeacon`]
+//! (F3411's Wi-Fi Beacon mode), and [`management_subtype`] tells which frame it was.
+//!
 //! Remote ID vendor IE: `DD len FA 0B BC 0D counter pack` (OUI FA:0B:BC = ASD-STAN,
 //! type 0x0D = ODID; OUI 90:3A:E6 with type 0x0D is accepted too, as the
 //! dissector does). A beacon whose vendor IE is `DD len 50 6F 9A 13` (Wi-Fi
@@ -196,7 +204,8 @@ pub struct NanSyncBeacon {
 pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
     let mut reader = Reader::new(frame);
     let [fc_type, fc_flags] = reader.array::<2>("802.11 frame control")?;
-    if fc_type != FC_BEACON && fc_type != FC_ACTION {
+    let subtype = ManagementSubtype::from_frame_control(fc_type);
+    if subtype.is_none() && fc_type != FC_ACTION {
         return Ok(WifiFrame::Other);
     }
     // A protected body cannot be read.
@@ -211,11 +220,107 @@ pub fn parse_80211(frame: &[u8]) -> Result<WifiFrame<'_>, TransportError> {
     })?;
     let address_2 = address_at(header, field::ADDRESS_2)?;
     let address_3 = address_at(header, field::ADDRESS_3)?;
-    if fc_type == FC_BEACON {
-        parse_beacon_body(body, address_2, address_3)
-    } else {
-        parse_action_body(body, address_2)
+    match subtype {
+        Some(subtype) => parse_element_body(subtype, body, address_2, address_3),
+        None => parse_action_body(body, address_2),
     }
+}
+
+/// The management frame subtypes whose body is fixed fields followed by
+/// elements (IEEE 802.11-2020 9.3.3), which is where a Remote ID vendor IE
+/// can sit. Remote ID modules put the beacon's vendor IE in their probe
+/// responses too (F3411 Wi-Fi Beacon mode answers active scans).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ManagementSubtype {
+    /// Subtype 0 (9.3.3.6): Capability, Listen Interval, elements.
+    AssociationRequest,
+    /// Subtype 1 (9.3.3.7): Capability, Status Code, AID, elements.
+    AssociationResponse,
+    /// Subtype 2 (9.3.3.8): Capability, Listen Interval, Current AP, elements.
+    ReassociationRequest,
+    /// Subtype 3 (9.3.3.9): Capability, Status Code, AID, elements.
+    ReassociationResponse,
+    /// Subtype 4 (9.3.3.10): elements only.
+    ProbeRequest,
+    /// Subtype 5 (9.3.3.11): Timestamp, Beacon Interval, Capability, elements.
+    ProbeResponse,
+    /// Subtype 8 (9.3.3.3): Timestamp, Beacon Interval, Capability, elements.
+    Beacon,
+}
+
+impl ManagementSubtype {
+    /// The subtype of Frame Control byte 0 (protocol version 0, type 0
+    /// management, subtype in bits 7..4); None for any other frame.
+    pub const fn from_frame_control(byte_0: u8) -> Option<Self> {
+        // 802.11-2020 9.2.4.1.1: bits 1..0 protocol version (0), bits 3..2 type (0 = management).
+        if byte_0 & 0x0F != 0 {
+            return None;
+        }
+        match byte_0 >> 4 {
+            0 => Some(ManagementSubtype::AssociationRequest),
+            1 => Some(ManagementSubtype::AssociationResponse),
+            2 => Some(ManagementSubtype::ReassociationRequest),
+            3 => Some(ManagementSubtype::ReassociationResponse),
+            4 => Some(ManagementSubtype::ProbeRequest),
+            5 => Some(ManagementSubtype::ProbeResponse),
+            8 => Some(ManagementSubtype::Beacon),
+            _ => None,
+        }
+    }
+
+    /// Frame Control byte 0 of this subtype.
+    pub const fn frame_control(self) -> u8 {
+        let subtype: u8 = match self {
+            ManagementSubtype::AssociationRequest => 0,
+            ManagementSubtype::AssociationResponse => 1,
+            ManagementSubtype::ReassociationRequest => 2,
+            ManagementSubtype::ReassociationResponse => 3,
+            ManagementSubtype::ProbeRequest => 4,
+            ManagementSubtype::ProbeResponse => 5,
+            ManagementSubtype::Beacon => 8,
+        };
+        subtype << 4
+    }
+
+    /// Bytes of fixed fields between the MAC header and the first element.
+    pub const fn fixed_fields_len(self) -> usize {
+        match self {
+            // Capability (2) + Listen Interval (2).
+            ManagementSubtype::AssociationRequest => 4,
+            // Capability (2) + Status Code (2) + AID (2).
+            ManagementSubtype::AssociationResponse | ManagementSubtype::ReassociationResponse => 6,
+            // Capability (2) + Listen Interval (2) + Current AP Address (6).
+            ManagementSubtype::ReassociationRequest => 10,
+            ManagementSubtype::ProbeRequest => 0,
+            // Timestamp (8) + Beacon Interval (2) + Capability (2).
+            ManagementSubtype::ProbeResponse | ManagementSubtype::Beacon => field::BEACON_FIXED_SIZE,
+        }
+    }
+
+    /// The name in JSON output: `beacon`, `probe_response`, …
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            ManagementSubtype::AssociationRequest => "association_request",
+            ManagementSubtype::AssociationResponse => "association_response",
+            ManagementSubtype::ReassociationRequest => "reassociation_request",
+            ManagementSubtype::ReassociationResponse => "reassociation_response",
+            ManagementSubtype::ProbeRequest => "probe_request",
+            ManagementSubtype::ProbeResponse => "probe_response",
+            ManagementSubtype::Beacon => "beacon",
+        }
+    }
+}
+
+impl core::fmt::Display for ManagementSubtype {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The management subtype of an 802.11 frame (no radio header), when it is
+/// one whose body carries elements; None for action, control and data frames.
+pub fn management_subtype(frame: &[u8]) -> Option<ManagementSubtype> {
+    ManagementSubtype::from_frame_control(*frame.first()?)
 }
 
 /// [`parse_80211`], keeping only Remote ID.
@@ -233,17 +338,25 @@ fn address_at(header: &[u8], range: core::ops::Range<usize>) -> Result<[u8; 6], 
     Reader::new(bytes).array::<6>("802.11 address")
 }
 
-fn parse_beacon_body<'a>(
+fn parse_element_body<'a>(
+    subtype: ManagementSubtype,
     body: &'a [u8],
     transmitter: [u8; 6],
     bssid: [u8; 6],
 ) -> Result<WifiFrame<'a>, TransportError> {
     let mut reader = Reader::new(body);
-    // 802.11-2020 Table 9-34 (Beacon frame body): Timestamp, Beacon Interval,
-    // Capability Information, then elements.
-    let tsf = reader.u64_le("beacon timestamp")?;
-    let _interval = reader.u16_le("beacon interval")?;
-    let _capability = reader.u16_le("capability information")?;
+    // 802.11-2020 Table 9-34 (Beacon frame body), Table 9-40 (Probe Response):
+    // Timestamp, Beacon Interval, Capability Information, then elements.
+    // The other subtypes: their fixed fields (9.3.3.6–9.3.3.10), then elements.
+    let tsf = if subtype == ManagementSubtype::Beacon || subtype == ManagementSubtype::ProbeResponse {
+        let tsf = reader.u64_le("beacon timestamp")?;
+        let _interval = reader.u16_le("beacon interval")?;
+        let _capability = reader.u16_le("capability information")?;
+        tsf
+    } else {
+        let _fixed = reader.take(subtype.fixed_fields_len(), "management frame fixed fields")?;
+        0
+    };
     let mut elements = reader;
     while !elements.is_empty() {
         let id = elements.u8("element ID")?;
@@ -278,13 +391,141 @@ fn parse_beacon_body<'a>(
                 }));
             }
             // Wi-Fi Aware 4.0 9.5.1: the NAN IE in beacons is `DD len 50 6F 9A 13 attributes`.
-            [a, b, c, NAN_OUI_TYPE, attributes @ ..] if [*a, *b, *c] == WFA_OUI => {
+            [a, b, c, NAN_OUI_TYPE, attributes @ ..]
+                if [*a, *b, *c] == WFA_OUI && subtype == ManagementSubtype::Beacon =>
+            {
                 return parse_nan_beacon_attributes(attributes, transmitter, bssid, tsf).map(WifiFrame::NanSyncBeacon);
             }
             _ => {}
         }
     }
     Ok(WifiFrame::Other)
+}
+
+/// OUI of the French electronic-signalling vendor IE (SGDSN).
+pub const FRENCH_OUI: [u8; 3] = [0x6A, 0x5C, 0x35];
+/// OUI type of the French vendor IE.
+pub const FRENCH_OUI_TYPE: u8 = 0x01;
+/// DJI's OUI in the DroneID vendor IE.
+pub const DJI_OUI: [u8; 3] = [0x26, 0x37, 0x12];
+
+/// A broadcast that is not F3411 but rides in a vendor IE of the same
+/// management frames.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VendorFormat {
+    /// French electronic signalling: `DD len 6A 5C 35 01 TLVs` (`crate::french`).
+    FrenchRemoteId,
+    /// DJI DroneID: `DD len 26 37 12 vendor-type …` (`crate::dji`).
+    DjiDroneId,
+}
+
+impl VendorFormat {
+    /// The transport the tracker files it under.
+    pub const fn transport(self) -> Transport {
+        match self {
+            VendorFormat::FrenchRemoteId => Transport::WifiFrench,
+            VendorFormat::DjiDroneId => Transport::WifiDji,
+        }
+    }
+}
+
+/// A French or DJI vendor IE found in a management frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VendorBroadcast<'a> {
+    /// Which format.
+    pub format: VendorFormat,
+    /// A2, the transmitter.
+    pub address: [u8; 6],
+    /// The management frame it came in.
+    pub subtype: ManagementSubtype,
+    /// French: the TLVs after `6A 5C 35 01`. DJI: everything after the OUI
+    /// (vendor type, two bytes, subcommand, record).
+    pub body: &'a [u8],
+}
+
+/// Finds a French or DJI vendor IE in an 802.11 management frame (no radio
+/// header), in any subtype [`ManagementSubtype`] names, beside or without an
+/// F3411 IE. Other frames give `Ok(None)`; lying element lengths are errors.
+pub fn find_vendor_broadcast(frame: &[u8]) -> Result<Option<VendorBroadcast<'_>>, TransportError> {
+    let mut reader = Reader::new(frame);
+    let [fc_type, fc_flags] = reader.array::<2>("802.11 frame control")?;
+    let Some(subtype) = ManagementSubtype::from_frame_control(fc_type) else {
+        return Ok(None);
+    };
+    if fc_flags & FC_PROTECTED != 0 {
+        return Ok(None);
+    }
+    let header_len = field::HEADER_SIZE + if fc_flags & FC_ORDER != 0 { field::HT_CONTROL_SIZE } else { 0 };
+    let (header, body) = frame.split_at_checked(header_len).ok_or(TransportError::Truncated {
+        what: "802.11 management header",
+        needed: header_len,
+        have: frame.len(),
+    })?;
+    let address = address_at(header, field::ADDRESS_2)?;
+    let mut elements = Reader::new(body);
+    let _fixed = elements.take(subtype.fixed_fields_len(), "management frame fixed fields")?;
+    while !elements.is_empty() {
+        let id = elements.u8("element ID")?;
+        let length = usize::from(elements.u8("element length")?);
+        if length > elements.remaining() {
+            return Err(TransportError::BadLength {
+                field: "element length",
+                value: length,
+                max: elements.remaining(),
+            });
+        }
+        let element = elements.take(length, "element")?;
+        let found = match element {
+            [a, b, c, FRENCH_OUI_TYPE, tlvs @ ..] if [*a, *b, *c] == FRENCH_OUI => {
+                Some((VendorFormat::FrenchRemoteId, tlvs))
+            }
+            [a, b, c, rest @ ..] if id == VENDOR_SPECIFIC_IE && [*a, *b, *c] == DJI_OUI => {
+                Some((VendorFormat::DjiDroneId, rest))
+            }
+            _ => None,
+        };
+        if id == VENDOR_SPECIFIC_IE
+            && let Some((format, body)) = found
+        {
+            return Ok(Some(VendorBroadcast { format, address, subtype, body }));
+        }
+    }
+    Ok(None)
+}
+
+/// Builds a French beacon as `frdid_wifi_build_beacon_frame` does: broadcast
+/// DA, SA = BSSID = `mac`, sequence 0, the TSF, `interval_tu`, capability
+/// 0x0420, the SSID (1–32 bytes), Supported Rates `01 01 8C`, then the vendor
+/// IE `DD L 6A 5C 35 01` and the TLVs (at most 251 bytes, so that L fits; the
+/// reference lets L wrap). No FCS.
+pub fn build_french_beacon(
+    mac: [u8; 6],
+    ssid: &[u8],
+    interval_tu: u16,
+    tsf: u64,
+    tlvs: &[u8],
+    out: &mut [u8],
+) -> Result<usize, TransportError> {
+    if ssid.is_empty() || ssid.len() > MAX_SSID_LEN {
+        return Err(TransportError::BadLength { field: "SSID length (1–32)", value: ssid.len(), max: MAX_SSID_LEN });
+    }
+    let vendor_len = FRENCH_OUI.len() + 1 + tlvs.len();
+    let vendor_len_byte = length_byte(vendor_len, "vendor IE length")?;
+    let needed = field::HEADER_SIZE + field::BEACON_FIXED_SIZE + 2 + ssid.len() + 3 + 2 + vendor_len;
+    let mut writer = Writer::new(out, needed)?;
+    put_management_header(&mut writer, FC_BEACON, BROADCAST, mac, mac)?;
+    writer.put(&tsf.to_le_bytes())?;
+    writer.u16_le(interval_tu)?;
+    writer.u16_le(CAPABILITY)?;
+    writer.u8(SSID_IE)?;
+    writer.u8(length_byte(ssid.len(), "SSID length")?)?;
+    writer.put(ssid)?;
+    writer.put(&[SUPPORTED_RATES_IE, 1, SUPPORTED_RATE_6_MBPS_BASIC])?;
+    writer.put(&[VENDOR_SPECIFIC_IE, vendor_len_byte])?;
+    writer.put(&FRENCH_OUI)?;
+    writer.u8(FRENCH_OUI_TYPE)?;
+    writer.put(tlvs)?;
+    Ok(writer.len())
 }
 
 /// Walks NAN attributes: `id (1) length (2, LE) body`, calling `visit` on each.
@@ -587,6 +828,7 @@ mod tests {
 
     use super::*;
     use proptest::prelude::*;
+    use std::string::ToString;
     use std::vec;
     use std::vec::Vec;
 
@@ -664,6 +906,88 @@ mod tests {
         let mut expected = hex(NAN_SDF);
         expected[22..24].fill(0);
         assert_eq!(&out[..len], &expected[..]);
+    }
+
+    #[test]
+    fn probe_responses_and_other_management_frames_carry_the_vendor_ie() {
+        let beacon = hex(BEACON);
+        // A probe response has the beacon's body: FC 0x50, DA = the prober.
+        let mut probe_response = beacon.clone();
+        probe_response[0] = 0x50;
+        probe_response[4..10].copy_from_slice(&[0x02, 0xAA, 0xBB, 0xCC, 0xDD, 0xEE]);
+        assert_eq!(management_subtype(&probe_response), Some(ManagementSubtype::ProbeResponse));
+        let parsed = parse_remote_id(&probe_response).unwrap().unwrap();
+        assert_eq!((parsed.transport, parsed.address, parsed.counter), (Transport::WifiBeacon, MAC, 0x22));
+        assert_eq!(parsed.payload, parse_remote_id(&beacon).unwrap().unwrap().payload);
+        // The elements of the beacon behind each subtype's own fixed fields.
+        let elements = &beacon[36..];
+        for subtype in [
+            ManagementSubtype::AssociationRequest,
+            ManagementSubtype::AssociationResponse,
+            ManagementSubtype::ReassociationRequest,
+            ManagementSubtype::ReassociationResponse,
+            ManagementSubtype::ProbeRequest,
+        ] {
+            let mut frame = beacon[..24].to_vec();
+            frame[0] = subtype.frame_control();
+            frame.extend(core::iter::repeat_n(0x5A, subtype.fixed_fields_len()));
+            frame.extend_from_slice(elements);
+            assert_eq!(management_subtype(&frame), Some(subtype));
+            let parsed = parse_remote_id(&frame).unwrap().unwrap_or_else(|| panic!("{subtype}"));
+            assert_eq!((parsed.counter, parsed.payload.len()), (0x22, 28), "{subtype}");
+            // Cut inside the fixed fields: a typed error, not a panic.
+            if subtype.fixed_fields_len() > 0 {
+                assert!(matches!(parse_80211(&frame[..25]), Err(TransportError::Truncated { .. })), "{subtype}");
+            }
+        }
+        // A NAN IE makes a sync beacon only in a beacon.
+        let mut sync = hex(SYNC_BEACON);
+        sync[0] = 0x50;
+        assert_eq!(parse_80211(&sync), Ok(WifiFrame::Other));
+        // Other frames: control (RTS 0xB4), data (0x08), management subtypes without elements (ATIM 0x90).
+        for fc in [0xB4u8, 0x08, 0x90, 0x81] {
+            assert_eq!(management_subtype(&[fc, 0]), None);
+            let mut frame = beacon.clone();
+            frame[0] = fc;
+            assert_eq!(parse_80211(&frame), Ok(WifiFrame::Other), "{fc:#04x}");
+        }
+        assert_eq!(management_subtype(&[]), None);
+        assert_eq!(ManagementSubtype::ProbeResponse.to_string(), "probe_response");
+    }
+
+    #[test]
+    fn french_beacon_is_the_reference_beacon_of_vector_b() {
+        // ../shared/design/C_API.md, "Beacon of B": mac 12 34 56 21 43 65, SSID "FRDID",
+        // interval 100, 71 bytes; the TSF (bytes 24..32) is the reference's clock, 0 here.
+        let tlvs = hex("01 01 01 04 04 FF CC 51 FF 05 04 00 E6 BA 22 07 02 FF FB");
+        let mac = [0x12, 0x34, 0x56, 0x21, 0x43, 0x65];
+        let mut expected = hex("80000000 ffffffffffff 123456214365 123456214365 0000 0000000000000000");
+        expected.extend_from_slice(&hex("6400 2004 0005 4652444944 01018C DD17 6A5C3501"));
+        expected.extend_from_slice(&tlvs);
+        assert_eq!(expected.len(), 71);
+        let mut out = [0u8; 128];
+        let n = build_french_beacon(mac, b"FRDID", 100, 0, &tlvs, &mut out).unwrap();
+        assert_eq!(&out[..n], &expected[..]);
+        let found = find_vendor_broadcast(&out[..n]).unwrap().unwrap();
+        assert_eq!(
+            (found.format, found.address, found.subtype),
+            (VendorFormat::FrenchRemoteId, mac, ManagementSubtype::Beacon)
+        );
+        assert_eq!(found.body, &tlvs[..]);
+        // Not F3411: parse_80211 sees no Remote ID in it.
+        assert_eq!(parse_80211(&out[..n]), Ok(WifiFrame::Other));
+        // In a probe response too; and beside an F3411 IE in the same beacon.
+        let mut probe = out[..n].to_vec();
+        probe[0] = 0x50;
+        assert_eq!(find_vendor_broadcast(&probe).unwrap().unwrap().subtype, ManagementSubtype::ProbeResponse);
+        let mut both = hex(BEACON);
+        both.extend_from_slice(&out[46..n]);
+        assert!(parse_remote_id(&both).unwrap().is_some());
+        assert_eq!(find_vendor_broadcast(&both).unwrap().unwrap().body, &tlvs[..]);
+        assert_eq!(find_vendor_broadcast(&hex(BEACON)), Ok(None));
+        let mut lying = out[..n].to_vec();
+        lying[47] = 0xFF; // the vendor IE length
+        assert!(find_vendor_broadcast(&lying).is_err());
     }
 
     #[test]

@@ -156,12 +156,13 @@ impl Aircraft {
     pub(super) fn file(parts: FilingParts<'_>, slot: usize, received: Received) -> Option<UasKey> {
         let entry = parts.latest.get_mut(slot)?;
         let received = entry.insert(received);
+        parts.auth_pages.note_frame_message(received);
         match &received.message {
             Message::BasicId(basic_id) => {
                 Self::file_basic_id(parts.basic_ids, parts.identity_changes, basic_id, *received)
             }
             Message::Authentication(auth) => {
-                parts.auth_pages.file(auth, received.time);
+                parts.auth_pages.file(auth, received);
                 None
             }
             Message::Location(location) => {
@@ -273,9 +274,12 @@ impl Aircraft {
 
 /// A Basic ID's identity: ID type and the 20 UAS ID bytes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub(super) struct UasKey(u8, [u8; 20]);
+pub(super) struct UasKey(pub(super) u8, pub(super) [u8; 20]);
 
 impl UasKey {
+    pub(super) const MIN: UasKey = UasKey(0, [0; 20]);
+    pub(super) const MAX: UasKey = UasKey(u8::MAX, [u8::MAX; 20]);
+
     /// None for ID type None or an all-zero UAS ID: they identify nothing.
     pub(super) fn of(basic_id: &BasicId) -> Option<Self> {
         let id_type = basic_id.id_type().code();
