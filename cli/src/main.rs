@@ -346,6 +346,11 @@ fn main() -> ExitCode {
                     cli::live::profile_from_name(&profile)?,
                 ))
             });
+            // Bad options are refused before the input is opened.
+            if let Err(e) = &trust {
+                eprintln!("ridx capture: {e}");
+                return ExitCode::from(2);
+            }
             #[cfg(feature = "pcap")]
             let opened = match &interface {
                 Some(name) => cli::interface::open_interface(name)
