@@ -71,7 +71,9 @@ enum Command {
     Capture {
         /// The capture file (pcap or pcapng: radiotap/802.11, nRF Sniffer, BLE LL, HCI; or btsnoop: Android's HCI snoop log, `btmon -w`); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
-        #[arg(required_unless_present = "interface")]
+        // Without the pcap feature there is no --interface, so the file is required.
+        #[cfg_attr(feature = "pcap", arg(required_unless_present = "interface"))]
+        #[cfg_attr(not(feature = "pcap"), arg(required = true))]
         file: Option<std::path::PathBuf>,
         /// Capture live from this network interface through libpcap (an 802.11 interface in
         /// monitor mode: only beacons, probe responses and action frames are kept).
@@ -249,6 +251,11 @@ fn main() -> ExitCode {
                     cli::live::profile_from_name(&profile)?,
                 ))
             });
+            // A bad --policy, key file or profile is refused before the input is opened.
+            if let Err(e) = &trust {
+                eprintln!("ridx capture: {e}");
+                return ExitCode::from(2);
+            }
             #[cfg(feature = "pcap")]
             let opened = match &interface {
                 Some(name) => cli::interface::open_interface(name)
