@@ -55,8 +55,8 @@
 #![cfg_attr(not(test), deny(clippy::indexing_slicing, clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod ble;
-pub mod host;
 pub mod hci;
+pub mod host;
 pub mod radiotap;
 pub mod sizes;
 pub mod sniffer;
