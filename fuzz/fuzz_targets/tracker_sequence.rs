@@ -69,6 +69,11 @@ fuzz_target!(|data: &[u8]| {
         }
     }
     assert!(tracker.len() <= MAX_AIRCRAFT);
+    for shared in tracker.shared_transmitters() {
+        assert!(shared.aircraft.len() <= ridx::tracker::MAX_IDENTITIES_PER_TRANSMITTER);
+    }
+    let scene = trust.judge_scene(&tracker);
+    assert!(scene.plausible.iter().all(|id| tracker.get(*id).is_some()));
     let params = Parameters::default();
     let frame = LocalFrame::new(0.0, 0.0).unwrap();
     let mut judged = Vec::new();
