@@ -152,20 +152,20 @@ fn shared_dir() -> PathBuf {
     }
 }
 
+/// The real sample capture (an honest transmitter) is plausible: it sends no
+/// Basic ID, a compliance finding that is not evidence, and raises no scene alarm.
 #[test]
+#[ignore = "needs ../shared/captures beside the repository (or RIDX_SHARED); run with --ignored"]
 fn shared_sample_capture_is_plausible() {
     let capture = shared_dir().join("captures/odid_wifi_sample.pcap");
-    if !capture.is_file() {
-        println!("note: {} is absent (set RIDX_SHARED); skipping", capture.display());
-        return;
-    }
-    let (stdout, stderr, ok) = run(&["capture", "--aircraft", "--json", capture.to_str().unwrap()]);
-    assert!(ok, "{stderr}");
-    let lines: Vec<Value> = stdout.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert!(capture.is_file(), "{} is absent (set RIDX_SHARED to the folder holding captures/)", capture.display());
+    let (lines, scene) = capture_json(&capture, &[]);
     assert!(!lines.is_empty());
     for line in lines {
         assert_eq!(line["trust"]["verdict"], "plausible", "{}", line["trust"]);
+        assert_eq!(line["trust"]["compliance"], serde_json::json!(["basic_id_missing"]), "{}", line["trust"]);
     }
+    assert!(scene["alarms"].as_array().unwrap().is_empty(), "{scene}");
 }
 
 fn pack_hex(messages: &[Message]) -> String {
