@@ -127,7 +127,11 @@ fn btsnoop_logs_give_the_aircraft_with_time_and_rssi() {
             assert_eq!(line["address"], address(from), "{name}");
         }
 
-        let aircraft = ridx_capture(&["--aircraft", "--json"], &path);
+        // One line per aircraft (the scene line after them has no transmitters).
+        let aircraft: Vec<Value> = ridx_capture(&["--aircraft", "--json"], &path)
+            .into_iter()
+            .filter(|line| line.get("transmitters").is_some())
+            .collect();
         assert_eq!(aircraft.len(), 2, "{name}");
         let legacy = &aircraft[0];
         assert_eq!(legacy["basic_ids"][0]["uas_id"], std::str::from_utf8(SERIAL).unwrap(), "{name}: {legacy}");
