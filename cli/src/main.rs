@@ -71,7 +71,10 @@ enum Command {
     Capture {
         /// The capture file (pcap or pcapng: radiotap/802.11, nRF Sniffer, BLE LL, HCI; or btsnoop: Android's HCI snoop log, `btmon -w`); `-` reads standard input.
         /// A pipe or FIFO is read as it arrives: each record's line is printed once the record is complete.
-        #[arg(required_unless_present = "interface")]
+        // Without feature `pcap` there is no --interface to stand in for the file (clap's
+        // debug build refuses a `required_unless_present` naming an argument that does not exist).
+        #[cfg_attr(feature = "pcap", arg(required_unless_present = "interface"))]
+        #[cfg_attr(not(feature = "pcap"), arg(required = true))]
         file: Option<std::path::PathBuf>,
         /// Capture live from this network interface through libpcap (an 802.11 interface in
         /// monitor mode: only beacons, probe responses and action frames are kept).
