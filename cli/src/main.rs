@@ -252,6 +252,14 @@ fn main() -> ExitCode {
                     cli::live::profile_from_name(&profile)?,
                 ))
             });
+            // A bad option is the answer before any input is opened (a missing file must not hide it).
+            let (policy, trust, profile) = match trust {
+                Ok(options) => options,
+                Err(e) => {
+                    eprintln!("ridx capture: {e}");
+                    return ExitCode::from(2);
+                }
+            };
             #[cfg(feature = "pcap")]
             let opened = match &interface {
                 Some(name) => cli::interface::open_interface(name)
@@ -269,23 +277,16 @@ fn main() -> ExitCode {
                 }
             };
             let live_mode = aircraft && (follow || conflicts || file.is_none());
-            match trust {
-                Ok((policy, trust, profile)) if live_mode => {
-                    let config = cli::live::live_config(conflicts, profile, policy);
-                    capture_live(&name, source, json, trust, config)
-                }
-                Ok((policy, trust, _)) => {
-                    let size = if follow {
-                        0
-                    } else {
-                        file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
-                    };
-                    capture(&name, source, size, aircraft, json, &trust, policy)
-                }
-                Err(e) => {
-                    eprintln!("ridx capture: {e}");
-                    ExitCode::from(2)
-                }
+            if live_mode {
+                let config = cli::live::live_config(conflicts, profile, policy);
+                capture_live(&name, source, json, trust, config)
+            } else {
+                let size = if follow {
+                    0
+                } else {
+                    file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
+                };
+                capture(&name, source, size, aircraft, json, &trust, policy)
             }
         }
         Command::Completions { shell } => {
