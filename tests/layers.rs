@@ -12,26 +12,13 @@ use std::path::{Path, PathBuf};
 /// table is drawn in `docs/architecture.md`; change both together.
 const ALLOWED: &[(&str, &[&str])] = &[
     ("codec", &[]),
-    ("transport", &["codec"]),
+    ("transport", &[]),
     ("receiving", &["codec", "transport"]),
     ("evaluation", &["codec"]),
     ("trust", &["codec", "transport", "receiving", "evaluation"]),
     ("study", &["codec", "evaluation"]),
+    ("json_lines", &["codec", "transport", "receiving", "evaluation", "trust"]),
 ];
-
-/// Files that use more than their layer may, each with the layers it uses
-/// beyond its own and why. The same list is in `docs/architecture.md`; an
-/// exception no longer needed fails `every_exception_is_still_needed`.
-const EXCEPTIONS: &[(&str, &[&str], &str)] = &[(
-    "src/receiving/live.rs",
-    &["evaluation", "trust"],
-    "the live receiver judges (trust) and evaluates (evaluation) what the tracker holds: it sits above both, \
-     while trust uses receiving's tracker; its place is a layer of its own above trust",
-)];
-
-fn exception(file: &str, to: &str) -> bool {
-    EXCEPTIONS.iter().any(|(f, layers, _)| *f == file && layers.contains(&to))
-}
 
 fn src() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
@@ -208,20 +195,23 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                 module.pop();
             }
             let code = strip_comments(&std::fs::read_to_string(&file).unwrap());
-            // Inline modules (`mod tests {`, closed by a `}` at the same indentation) deepen `super::`.
-            let mut inline: Vec<usize> = Vec::new();
+            // Inline modules (`mod tests {`, closed by a `}` at the same indentation) deepen `super::`;
+            // a `#[cfg(test)]` one is test code, whose imports are not the architecture's.
+            let mut inline: Vec<(usize, bool)> = Vec::new();
+            let mut after_cfg_test = false;
             for (index, line) in code.lines().enumerate() {
                 let indent = line.len() - line.trim_start().len();
-                if inline.last() == Some(&indent) && line.trim() == "}" {
+                if inline.last().map(|(i, _)| *i) == Some(indent) && line.trim() == "}" {
                     inline.pop();
                 }
+                let in_test = inline.iter().any(|(_, test)| *test);
                 let here = |to: &'static str| Edge {
                     file: format!("src/{}", relative.display()),
                     line: index + 1,
                     to,
                     text: line.trim().to_string(),
                 };
-                for (at, _) in line.match_indices("crate::") {
+                for (at, _) in line.match_indices("crate::").filter(|_| !in_test) {
                     // `$crate::` in a macro is the crate too; `ridx_crate::` would not be.
                     let before = line[..at].chars().next_back();
                     if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
@@ -231,7 +221,7 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                         edges.push(here(root.layer_of(&head)));
                     }
                 }
-                for (at, _) in line.match_indices("super::") {
+                for (at, _) in line.match_indices("super::").filter(|_| !in_test) {
                     let before = line[..at].chars().next_back();
                     if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
                         continue; // the second `super::` of a chain
@@ -258,7 +248,10 @@ fn edges(root: &Root) -> BTreeMap<&'static str, Vec<Edge>> {
                 }
                 let is_inline_mod = item.starts_with("mod ") && item.ends_with('{');
                 if is_inline_mod {
-                    inline.push(indent);
+                    inline.push((indent, after_cfg_test));
+                }
+                if !line.trim().is_empty() {
+                    after_cfg_test = line.trim() == "#[cfg(test)]";
                 }
             }
         }
@@ -286,27 +279,12 @@ fn every_layer_uses_only_the_layers_beneath_it() {
     let mut forbidden = Vec::new();
     for (layer, allowed) in ALLOWED {
         for edge in &edges[layer] {
-            if edge.to != *layer && !allowed.contains(&edge.to) && !exception(&edge.file, edge.to) {
+            if edge.to != *layer && !allowed.contains(&edge.to) {
                 forbidden.push(format!("{}:{}: {layer} uses {}: `{}`", edge.file, edge.line, edge.to, edge.text));
             }
         }
     }
     assert!(forbidden.is_empty(), "edges the architecture does not allow:\n{}", forbidden.join("\n"));
-}
-
-#[test]
-fn every_exception_is_still_needed() {
-    let root = Root::read();
-    let edges = edges(&root);
-    for (file, layers, why) in EXCEPTIONS {
-        assert!(!why.is_empty());
-        for to in *layers {
-            assert!(
-                edges.values().flatten().any(|e| e.file == *file && e.to == *to),
-                "{file} no longer uses {to}: take it out of EXCEPTIONS and docs/architecture.md"
-            );
-        }
-    }
 }
 
 /// The table is the code's, not a wish: every allowed edge is used today

@@ -1,6 +1,10 @@
 //! Trust: a verdict per aircraft and per transmitter, from the tracker's
 //! history, and the evaluator's inputs it justifies (feature `trust`).
 //!
+//! What lives where: the verdicts and their checks here, the identity checks
+//! (`identity`), the physical-plausibility checks (`physics`) and the DRIP
+//! signature check (`drip`, feature `drip`).
+//!
 //! Standard Remote ID is unauthenticated: a five-dollar board can broadcast
 //! aircraft that are not there, and a faulty or hostile transmitter can
 //! claim σ = 1 cm, a 10 cm airframe and Δt = 1 ms. [`Trust::assess`] judges
@@ -40,9 +44,11 @@ use crate::{HorizontalAccuracy, IdType, VerticalAccuracy};
 #[cfg(feature = "drip")]
 pub mod drip;
 pub mod identity;
+pub mod live;
 mod physics;
 pub mod scene;
 
+pub use live::{Live, LiveConfig, LiveEvent};
 pub use physics::{INNOVATION_THRESHOLD, TELEPORT_SPEED_MPS};
 
 /// The verdict on an aircraft or a transmitter: the evaluator's trust level.
@@ -311,7 +317,9 @@ impl Trust {
     /// trusted) the claims of an aircraft with compliance findings: a
     /// receiver policy, not a verdict.
     pub fn refusing_noncompliant(self, refuse: bool) -> Self {
-        Trust { refuse_noncompliant: refuse, ..self }
+        let mut trust = self;
+        trust.refuse_noncompliant = refuse;
+        trust
     }
 
     /// The trusted keys.
@@ -395,44 +403,40 @@ impl Trust {
 
     #[cfg(feature = "drip")]
     fn authentication_findings(&self, aircraft: &Aircraft, findings: &mut Vec<Finding>) -> bool {
+        let outcomes = drip::check_all(aircraft, &self.keys);
+        let finding = |check, severity, value, count, time| Finding {
+            check,
+            severity,
+            value,
+            limit: 1.0,
+            count,
+            time,
+            address: None,
+        };
+        // Page sets that may mix two messages: a reception fault, a note.
+        let mixed: Vec<f64> = outcomes
+            .iter()
+            .filter_map(|o| matches!(o, drip::AuthCheck::MixedPages { .. }).then_some(o.time()))
+            .collect();
+        if let Some(&time) = mixed.iter().max_by(|a, b| a.total_cmp(b)) {
+            findings.push(finding(Check::SignatureOverMixedPages, Severity::Note, 0.0, mixed.len() as u32, time));
+        }
         match drip::check(aircraft, &self.keys) {
             Some(drip::AuthCheck::Valid { covers_claims, time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureValid,
-                    severity: Severity::Note,
-                    value: f64::from(u8::from(covers_claims)),
-                    limit: 1.0,
-                    count: 1,
+                findings.push(finding(
+                    Check::SignatureValid,
+                    Severity::Note,
+                    f64::from(u8::from(covers_claims)),
+                    1,
                     time,
-                    address: None,
-                });
+                ));
                 covers_claims
             }
-            Some(drip::AuthCheck::MixedPages { time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureOverMixedPages,
-                    severity: Severity::Note,
-                    value: 0.0,
-                    limit: 1.0,
-                    count: 1,
-                    time,
-                    address: None,
-                });
-                false
-            }
             Some(drip::AuthCheck::Invalid { time }) => {
-                findings.push(Finding {
-                    check: Check::SignatureInvalid,
-                    severity: Severity::Spoofed,
-                    value: 0.0,
-                    limit: 1.0,
-                    count: 1,
-                    time,
-                    address: None,
-                });
+                findings.push(finding(Check::SignatureInvalid, Severity::Spoofed, 0.0, 1, time));
                 false
             }
-            None => false,
+            Some(drip::AuthCheck::MixedPages { .. }) | None => false,
         }
     }
 
