@@ -102,8 +102,8 @@
 //! transmitters per aircraft: a new one, or one a merge brings, beyond it
 //! evicts the transmitter heard least recently. Everything else per aircraft
 //! is a fixed-size array. One transmitter is about 6 KB (17 streams of 32
-//! receptions), one aircraft at most about 50 KB, the whole tracker at the
-//! default cap at most about 50 MB.
+//! receptions), one aircraft at most about 56 KB (its authentication pages
+//! 6.4 KB), the whole tracker at the default cap at most about 57 MB.
 //!
 //! # Cost
 //!

@@ -486,3 +486,11 @@ fn merged_history_is_the_newest_by_time() {
     assert_eq!(times.first(), Some(&24.0));
     assert_eq!(times.last(), Some(&39.0));
 }
+
+#[test]
+fn authentication_pages_stay_small() {
+    // 16 page numbers × CANDIDATES pages and 4 pack frames, whatever is received.
+    let size = core::mem::size_of::<super::authentication::AuthPages>();
+    assert!(size <= 8 * 1024, "{size} octets");
+    std::println!("AuthPages: {size} octets");
+}
