@@ -1,6 +1,10 @@
 //! Trust: a verdict per aircraft and per transmitter, from the tracker's
 //! history, and the evaluator's inputs it justifies (feature `trust`).
 //!
+//! What lives where: the verdicts and their checks here, the identity checks
+//! (`identity`), the physical-plausibility checks (`physics`) and the DRIP
+//! signature check (`drip`, feature `drip`).
+//!
 //! Standard Remote ID is unauthenticated: a five-dollar board can broadcast
 //! aircraft that are not there, and a faulty or hostile transmitter can
 //! claim σ = 1 cm, a 10 cm airframe and Δt = 1 ms. [`Trust::assess`] judges
@@ -40,9 +44,11 @@ use crate::{HorizontalAccuracy, IdType, VerticalAccuracy};
 #[cfg(feature = "drip")]
 pub mod drip;
 pub mod identity;
+pub mod live;
 mod physics;
 pub mod scene;
 
+pub use live::{Live, LiveConfig, LiveEvent};
 pub use physics::{INNOVATION_THRESHOLD, TELEPORT_SPEED_MPS};
 
 /// The verdict on an aircraft or a transmitter: the evaluator's trust level.
@@ -311,7 +317,9 @@ impl Trust {
     /// trusted) the claims of an aircraft with compliance findings: a
     /// receiver policy, not a verdict.
     pub fn refusing_noncompliant(self, refuse: bool) -> Self {
-        Trust { refuse_noncompliant: refuse, ..self }
+        let mut trust = self;
+        trust.refuse_noncompliant = refuse;
+        trust
     }
 
     /// The trusted keys.
