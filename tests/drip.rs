@@ -559,3 +559,37 @@ fn extended_wrapper_in_its_pack_authenticates() {
     assert!(aircraft.authentications().iter().any(|a| a.provenance == Provenance::OneFrame && !a.pack.is_empty()));
     assert_eq!(trust.assess(aircraft).verdict, TrustLevel::Authenticated, "{:?}", trust.assess(aircraft).findings);
 }
+
+/// A Link from a trusted registry key makes the UA's key usable: the UA's
+/// Wrapper then verifies although the key file holds only the registry's.
+#[test]
+fn a_link_from_a_trusted_parent_endorses_the_ua_key() {
+    let hda = SigningKey::from_bytes(&[0x31; 32]);
+    let hda_det = det::det_of(16376, 7, hda.verifying_key().as_bytes());
+    let ua = SigningKey::from_bytes(&[0x32; 32]);
+    let ua_hi = *ua.verifying_key().as_bytes();
+    let ua_det = det::det_of(16376, 7, &ua_hi);
+    let keys = TrustedKeys::parse(&format!("{} {}", hex(&hda_det), hex(hda.verifying_key().as_bytes()))).unwrap();
+    let link = link::sign_link(&hda, 0, u32::MAX, &ua_det, &ua_hi, &hda_det);
+    let location = message(1);
+    let wrapper = drip::sign_wrapper(&ua, 1000, 1100, &[location], &ua_det);
+    let signed = |data| drip::SignedMessage {
+        data,
+        page_timestamp: 1010,
+        first_heard: 0.0,
+        time: 0.0,
+        together: true,
+        pack: &[],
+    };
+    let claims = drip::Claims { location: Some(location), session_dets: vec![ua_det], ..drip::Claims::default() };
+    let alone = drip::verify_all(&[signed(&wrapper)], &claims, &keys);
+    assert_eq!(alone, vec![drip::Verification::NoKey], "without the Link the UA key is unknown");
+    let both = drip::verify_all(&[signed(&wrapper), signed(&link)], &claims, &keys);
+    assert!(both[0].covers_claims(), "{:?}", both[0]);
+    assert!(matches!(both[1], drip::Verification::Endorsed { child_det, .. } if child_det == ua_det));
+    // A Link signed by an untrusted key endorses nothing.
+    let rogue = SigningKey::from_bytes(&[0x33; 32]);
+    let forged_link = link::sign_link(&rogue, 0, u32::MAX, &ua_det, &ua_hi, &hda_det);
+    let results = drip::verify_all(&[signed(&wrapper), signed(&forged_link)], &claims, &keys);
+    assert_eq!(results, vec![drip::Verification::NoKey, drip::Verification::Invalid { together: true }]);
+}
