@@ -54,6 +54,10 @@
  *    and writes the bytes (see ridx's spec/ for the layout).
  * 13. Input pointers are const (the reference's mostly are not): callers
  *    passing non-const pointers compile unchanged.
+ * 14. Both enum layouts of arm-none-eabi-gcc are supported, one per build of
+ *    the library (cargo feature short-enums for its default -fshort-enums);
+ *    a caller compiled for the other one fails to compile or to link (see
+ *    "The ABI, pinned").
  * The float semantics (rounding, clamping, the invalid values) are the
  * reference's, bit for bit: ridx's codec is checked against vectors the
  * reference produced.
@@ -415,21 +419,42 @@ typedef struct ODID_UAS_Data {
 #else
 #define ODID_STATIC_ASSERT(cond, msg) _Static_assert(cond, msg)
 #endif
-ODID_STATIC_ASSERT(sizeof(int) == 4 && sizeof(ODID_status_t) == 4, "C enums must be int-sized (AAPCS / SysV)");
-ODID_STATIC_ASSERT(sizeof(ODID_BasicID_data) == 32, "ODID_BasicID_data");
-ODID_STATIC_ASSERT(sizeof(ODID_Location_data) == 72, "ODID_Location_data");
-ODID_STATIC_ASSERT(sizeof(ODID_Auth_data) == 40, "ODID_Auth_data");
-ODID_STATIC_ASSERT(sizeof(ODID_SelfID_data) == 28, "ODID_SelfID_data");
-ODID_STATIC_ASSERT(sizeof(ODID_System_data) == 56, "ODID_System_data");
-ODID_STATIC_ASSERT(sizeof(ODID_OperatorID_data) == 28, "ODID_OperatorID_data");
-ODID_STATIC_ASSERT(sizeof(ODID_UAS_Data) == 920, "ODID_UAS_Data");
+/* Two layouts, chosen by the compiler's enum size (C_API.md, "ARM enums"):
+ * int-sized enums (x86-64, arm-linux-gnueabihf, arm-none-eabi-gcc with
+ * -fno-short-enums), and one-byte enums (arm-none-eabi-gcc's default
+ * -fshort-enums; every ODID enum fits in unsigned char). GCC and Clang on ARM
+ * say which through __ARM_SIZEOF_MINIMAL_ENUM (ACLE). The library is built for
+ * one of them (cargo feature short-enums) and needs the marker symbol this
+ * header defines below for the same enum size, so linking a caller against
+ * the other build fails with an undefined reference to
+ * ridx_odid_caller_short_enums or ridx_odid_caller_int_enums instead of
+ * corrupting memory. */
+#if defined(__ARM_SIZEOF_MINIMAL_ENUM) && __ARM_SIZEOF_MINIMAL_ENUM == 1
+#define ODID_SHORT_ENUMS 1
+#define ODID_ABI(int_enums, short_enums) (short_enums)
+#define ODID_ABI_MARKER ridx_odid_caller_short_enums
+#else
+#define ODID_SHORT_ENUMS 0
+#define ODID_ABI(int_enums, short_enums) (int_enums)
+#define ODID_ABI_MARKER ridx_odid_caller_int_enums
+#endif
+ODID_STATIC_ASSERT(sizeof(int) == 4, "int must be 4 bytes (AAPCS / SysV)");
+ODID_STATIC_ASSERT(sizeof(ODID_status_t) == ODID_ABI(4, 1) && sizeof(ODID_Timestamp_accuracy_t) == ODID_ABI(4, 1),
+                   "C enums must be int-sized, or one byte where __ARM_SIZEOF_MINIMAL_ENUM is 1 (-fshort-enums)");
+ODID_STATIC_ASSERT(sizeof(ODID_BasicID_data) == ODID_ABI(32, 23), "ODID_BasicID_data");
+ODID_STATIC_ASSERT(sizeof(ODID_Location_data) == ODID_ABI(72, 64), "ODID_Location_data");
+ODID_STATIC_ASSERT(sizeof(ODID_Auth_data) == ODID_ABI(40, 32), "ODID_Auth_data");
+ODID_STATIC_ASSERT(sizeof(ODID_SelfID_data) == ODID_ABI(28, 25), "ODID_SelfID_data");
+ODID_STATIC_ASSERT(sizeof(ODID_System_data) == ODID_ABI(56, 48), "ODID_System_data");
+ODID_STATIC_ASSERT(sizeof(ODID_OperatorID_data) == ODID_ABI(28, 22), "ODID_OperatorID_data");
+ODID_STATIC_ASSERT(sizeof(ODID_UAS_Data) == ODID_ABI(920, 752), "ODID_UAS_Data");
 ODID_STATIC_ASSERT(sizeof(ODID_Message_encoded) == ODID_MESSAGE_SIZE, "ODID_Message_encoded");
 ODID_STATIC_ASSERT(sizeof(ODID_Auth_encoded) == ODID_MESSAGE_SIZE, "ODID_Auth_encoded");
 ODID_STATIC_ASSERT(sizeof(ODID_MessagePack_encoded) == 228, "ODID_MessagePack_encoded");
 ODID_STATIC_ASSERT(sizeof(ODID_MessagePack_data) == 227, "ODID_MessagePack_data");
 ODID_STATIC_ASSERT(offsetof(ODID_BasicID_data, UAType) == 0, "ODID_BasicID_data.UAType");
-ODID_STATIC_ASSERT(offsetof(ODID_BasicID_data, IDType) == 4, "ODID_BasicID_data.IDType");
-ODID_STATIC_ASSERT(offsetof(ODID_BasicID_data, UASID) == 8, "ODID_BasicID_data.UASID");
+ODID_STATIC_ASSERT(offsetof(ODID_BasicID_data, IDType) == ODID_ABI(4, 1), "ODID_BasicID_data.IDType");
+ODID_STATIC_ASSERT(offsetof(ODID_BasicID_data, UASID) == ODID_ABI(8, 2), "ODID_BasicID_data.UASID");
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, Status) == 0, "ODID_Location_data.Status");
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, Direction) == 4, "ODID_Location_data.Direction");
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, SpeedHorizontal) == 8, "ODID_Location_data.SpeedHorizontal");
@@ -440,24 +465,24 @@ ODID_STATIC_ASSERT(offsetof(ODID_Location_data, AltitudeBaro) == 32, "ODID_Locat
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, AltitudeGeo) == 36, "ODID_Location_data.AltitudeGeo");
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, HeightType) == 40, "ODID_Location_data.HeightType");
 ODID_STATIC_ASSERT(offsetof(ODID_Location_data, Height) == 44, "ODID_Location_data.Height");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, HorizAccuracy) == 48, "ODID_Location_data.HorizAccuracy");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, VertAccuracy) == 52, "ODID_Location_data.VertAccuracy");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, BaroAccuracy) == 56, "ODID_Location_data.BaroAccuracy");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, SpeedAccuracy) == 60, "ODID_Location_data.SpeedAccuracy");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, TSAccuracy) == 64, "ODID_Location_data.TSAccuracy");
-ODID_STATIC_ASSERT(offsetof(ODID_Location_data, TimeStamp) == 68, "ODID_Location_data.TimeStamp");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, HorizAccuracy) == ODID_ABI(48, 48), "ODID_Location_data.HorizAccuracy");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, VertAccuracy) == ODID_ABI(52, 49), "ODID_Location_data.VertAccuracy");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, BaroAccuracy) == ODID_ABI(56, 50), "ODID_Location_data.BaroAccuracy");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, SpeedAccuracy) == ODID_ABI(60, 51), "ODID_Location_data.SpeedAccuracy");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, TSAccuracy) == ODID_ABI(64, 52), "ODID_Location_data.TSAccuracy");
+ODID_STATIC_ASSERT(offsetof(ODID_Location_data, TimeStamp) == ODID_ABI(68, 56), "ODID_Location_data.TimeStamp");
 ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, DataPage) == 0, "ODID_Auth_data.DataPage");
-ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, AuthType) == 4, "ODID_Auth_data.AuthType");
-ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, LastPageIndex) == 8, "ODID_Auth_data.LastPageIndex");
-ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, Length) == 9, "ODID_Auth_data.Length");
-ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, Timestamp) == 12, "ODID_Auth_data.Timestamp");
-ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, AuthData) == 16, "ODID_Auth_data.AuthData");
+ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, AuthType) == ODID_ABI(4, 1), "ODID_Auth_data.AuthType");
+ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, LastPageIndex) == ODID_ABI(8, 2), "ODID_Auth_data.LastPageIndex");
+ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, Length) == ODID_ABI(9, 3), "ODID_Auth_data.Length");
+ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, Timestamp) == ODID_ABI(12, 4), "ODID_Auth_data.Timestamp");
+ODID_STATIC_ASSERT(offsetof(ODID_Auth_data, AuthData) == ODID_ABI(16, 8), "ODID_Auth_data.AuthData");
 ODID_STATIC_ASSERT(offsetof(ODID_SelfID_data, DescType) == 0, "ODID_SelfID_data.DescType");
-ODID_STATIC_ASSERT(offsetof(ODID_SelfID_data, Desc) == 4, "ODID_SelfID_data.Desc");
+ODID_STATIC_ASSERT(offsetof(ODID_SelfID_data, Desc) == ODID_ABI(4, 1), "ODID_SelfID_data.Desc");
 ODID_STATIC_ASSERT(offsetof(ODID_OperatorID_data, OperatorIdType) == 0, "ODID_OperatorID_data.OperatorIdType");
-ODID_STATIC_ASSERT(offsetof(ODID_OperatorID_data, OperatorId) == 4, "ODID_OperatorID_data.OperatorId");
+ODID_STATIC_ASSERT(offsetof(ODID_OperatorID_data, OperatorId) == ODID_ABI(4, 1), "ODID_OperatorID_data.OperatorId");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, OperatorLocationType) == 0, "ODID_System_data.OperatorLocationType");
-ODID_STATIC_ASSERT(offsetof(ODID_System_data, ClassificationType) == 4, "ODID_System_data.ClassificationType");
+ODID_STATIC_ASSERT(offsetof(ODID_System_data, ClassificationType) == ODID_ABI(4, 1), "ODID_System_data.ClassificationType");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, OperatorLatitude) == 8, "ODID_System_data.OperatorLatitude");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, OperatorLongitude) == 16, "ODID_System_data.OperatorLongitude");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, AreaCount) == 24, "ODID_System_data.AreaCount");
@@ -465,21 +490,21 @@ ODID_STATIC_ASSERT(offsetof(ODID_System_data, AreaRadius) == 26, "ODID_System_da
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, AreaCeiling) == 28, "ODID_System_data.AreaCeiling");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, AreaFloor) == 32, "ODID_System_data.AreaFloor");
 ODID_STATIC_ASSERT(offsetof(ODID_System_data, CategoryEU) == 36, "ODID_System_data.CategoryEU");
-ODID_STATIC_ASSERT(offsetof(ODID_System_data, ClassEU) == 40, "ODID_System_data.ClassEU");
-ODID_STATIC_ASSERT(offsetof(ODID_System_data, OperatorAltitudeGeo) == 44, "ODID_System_data.OperatorAltitudeGeo");
-ODID_STATIC_ASSERT(offsetof(ODID_System_data, Timestamp) == 48, "ODID_System_data.Timestamp");
+ODID_STATIC_ASSERT(offsetof(ODID_System_data, ClassEU) == ODID_ABI(40, 37), "ODID_System_data.ClassEU");
+ODID_STATIC_ASSERT(offsetof(ODID_System_data, OperatorAltitudeGeo) == ODID_ABI(44, 40), "ODID_System_data.OperatorAltitudeGeo");
+ODID_STATIC_ASSERT(offsetof(ODID_System_data, Timestamp) == ODID_ABI(48, 44), "ODID_System_data.Timestamp");
 ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, BasicID) == 0, "ODID_UAS_Data.BasicID");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, Location) == 64, "ODID_UAS_Data.Location");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, Auth) == 136, "ODID_UAS_Data.Auth");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SelfID) == 776, "ODID_UAS_Data.SelfID");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, System) == 808, "ODID_UAS_Data.System");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, OperatorID) == 864, "ODID_UAS_Data.OperatorID");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, BasicIDValid) == 892, "ODID_UAS_Data.BasicIDValid");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, LocationValid) == 894, "ODID_UAS_Data.LocationValid");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, AuthValid) == 895, "ODID_UAS_Data.AuthValid");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SelfIDValid) == 911, "ODID_UAS_Data.SelfIDValid");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SystemValid) == 912, "ODID_UAS_Data.SystemValid");
-ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, OperatorIDValid) == 913, "ODID_UAS_Data.OperatorIDValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, Location) == ODID_ABI(64, 48), "ODID_UAS_Data.Location");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, Auth) == ODID_ABI(136, 112), "ODID_UAS_Data.Auth");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SelfID) == ODID_ABI(776, 624), "ODID_UAS_Data.SelfID");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, System) == ODID_ABI(808, 656), "ODID_UAS_Data.System");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, OperatorID) == ODID_ABI(864, 704), "ODID_UAS_Data.OperatorID");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, BasicIDValid) == ODID_ABI(892, 726), "ODID_UAS_Data.BasicIDValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, LocationValid) == ODID_ABI(894, 728), "ODID_UAS_Data.LocationValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, AuthValid) == ODID_ABI(895, 729), "ODID_UAS_Data.AuthValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SelfIDValid) == ODID_ABI(911, 745), "ODID_UAS_Data.SelfIDValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, SystemValid) == ODID_ABI(912, 746), "ODID_UAS_Data.SystemValid");
+ODID_STATIC_ASSERT(offsetof(ODID_UAS_Data, OperatorIDValid) == ODID_ABI(913, 747), "ODID_UAS_Data.OperatorIDValid");
 ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_data, SingleMessageSize) == 0, "ODID_MessagePack_data.SingleMessageSize");
 ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_data, MsgPackSize) == 1, "ODID_MessagePack_data.MsgPackSize");
 ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_data, Messages) == 2, "ODID_MessagePack_data.Messages");
@@ -487,6 +512,17 @@ ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_encoded, SingleMessageSize) == 1, "
 ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_encoded, MsgPackSize) == 2, "ODID_MessagePack_encoded.MsgPackSize");
 ODID_STATIC_ASSERT(offsetof(ODID_MessagePack_encoded, Messages) == 3, "ODID_MessagePack_encoded.Messages");
 #undef ODID_STATIC_ASSERT
+/* The marker the library built for this enum size needs (a weak definition
+ * in every file including this header, so any number of them link): the
+ * short-enums build of libridx_ffi.a refers to ridx_odid_caller_short_enums,
+ * the int build for bare metal to ridx_odid_caller_int_enums. */
+extern const unsigned char ODID_ABI_MARKER;
+#if defined(__GNUC__)
+__attribute__((weak))
+#endif
+const unsigned char ODID_ABI_MARKER = ODID_ABI(4, 1);
+#undef ODID_ABI
+#undef ODID_ABI_MARKER
 
 /* ---- Initialisers: zero, then the "unknown" values. NULL: nothing. ---- */
 void odid_initBasicIDData(ODID_BasicID_data *data);

@@ -29,7 +29,7 @@ fn fill<const N: usize>(out: &mut [u8; N], text: &[u8]) {
     }
 }
 
-fn int(code: c_int) -> i64 {
+fn int(code: CEnum) -> i64 {
     i64::from(code)
 }
 
@@ -118,8 +118,8 @@ pub fn encode_operator_id(d: &ODID_OperatorID_data) -> Result<Bytes, EncodeError
 /// IDs as the reference does: 21 bytes, so `UASID[20]` is wire byte 22.
 pub fn decode_basic_id(bytes: &Bytes, out: &mut ODID_BasicID_data) -> Result<(), DecodeError> {
     let m = BasicId::decode(bytes)?;
-    out.UAType = c_int::from(m.ua_type().code());
-    out.IDType = c_int::from(m.id_type().code());
+    out.UAType = CEnum::from(m.ua_type().code());
+    out.IDType = CEnum::from(m.id_type().code());
     if m.id_type().is_text() {
         fill(&mut out.UASID, m.uas_id_text());
     } else {
@@ -137,7 +137,7 @@ pub fn decode_basic_id(bytes: &Bytes, out: &mut ODID_BasicID_data) -> Result<(),
 pub fn decode_location(bytes: &Bytes, out: &mut ODID_Location_data) -> Result<(), DecodeError> {
     let v = LocationValues::decode(bytes)?;
     *out = ODID_Location_data {
-        Status: c_int::from(v.status.code()),
+        Status: CEnum::from(v.status.code()),
         Direction: v.direction.wire(),
         SpeedHorizontal: v.speed_horizontal.wire(),
         SpeedVertical: v.speed_vertical.wire(),
@@ -145,13 +145,13 @@ pub fn decode_location(bytes: &Bytes, out: &mut ODID_Location_data) -> Result<()
         Longitude: v.longitude,
         AltitudeBaro: v.altitude_baro.wire(),
         AltitudeGeo: v.altitude_geo.wire(),
-        HeightType: c_int::from(v.height_type.code()),
+        HeightType: CEnum::from(v.height_type.code()),
         Height: v.height.wire(),
-        HorizAccuracy: c_int::from(v.horiz_accuracy.code()),
-        VertAccuracy: c_int::from(v.vert_accuracy.code()),
-        BaroAccuracy: c_int::from(v.baro_accuracy.code()),
-        SpeedAccuracy: c_int::from(v.speed_accuracy.code()),
-        TSAccuracy: c_int::from(v.ts_accuracy.code()),
+        HorizAccuracy: CEnum::from(v.horiz_accuracy.code()),
+        VertAccuracy: CEnum::from(v.vert_accuracy.code()),
+        BaroAccuracy: CEnum::from(v.baro_accuracy.code()),
+        SpeedAccuracy: CEnum::from(v.speed_accuracy.code()),
+        TSAccuracy: CEnum::from(v.ts_accuracy.code()),
         // INV_TIMESTAMP (0xFFFF on the wire) decodes as 65535.0f.
         TimeStamp: v.timestamp.wire(),
     };
@@ -164,7 +164,7 @@ pub fn decode_auth(bytes: &Bytes, out: &mut ODID_Auth_data) -> Result<(), Decode
     let m = Authentication::decode(bytes)?;
     let page = m.page();
     out.DataPage = page.number();
-    out.AuthType = c_int::from(m.auth_type().code());
+    out.AuthType = CEnum::from(m.auth_type().code());
     if let Some(header) = page.header() {
         out.LastPageIndex = header.last_page_index;
         out.Length = header.length;
@@ -177,7 +177,7 @@ pub fn decode_auth(bytes: &Bytes, out: &mut ODID_Auth_data) -> Result<(), Decode
 /// `decodeSelfIDMessage`.
 pub fn decode_self_id(bytes: &Bytes, out: &mut ODID_SelfID_data) -> Result<(), DecodeError> {
     let m = SelfId::decode(bytes)?;
-    out.DescType = c_int::from(m.desc_type().code());
+    out.DescType = CEnum::from(m.desc_type().code());
     fill(&mut out.Desc, m.text());
     Ok(())
 }
@@ -186,16 +186,16 @@ pub fn decode_self_id(bytes: &Bytes, out: &mut ODID_SelfID_data) -> Result<(), D
 pub fn decode_system(bytes: &Bytes, out: &mut ODID_System_data) -> Result<(), DecodeError> {
     let m = System::decode(bytes)?;
     *out = ODID_System_data {
-        OperatorLocationType: c_int::from(m.operator_location_type().code()),
-        ClassificationType: c_int::from(m.classification_type().code()),
+        OperatorLocationType: CEnum::from(m.operator_location_type().code()),
+        ClassificationType: CEnum::from(m.classification_type().code()),
         OperatorLatitude: m.operator_latitude().degrees(),
         OperatorLongitude: m.operator_longitude().degrees(),
         AreaCount: m.area_count(),
         AreaRadius: m.area_radius().metres(),
         AreaCeiling: m.area_ceiling().wire_metres(),
         AreaFloor: m.area_floor().wire_metres(),
-        CategoryEU: c_int::from(m.category_eu().code()),
-        ClassEU: c_int::from(m.class_eu().code()),
+        CategoryEU: CEnum::from(m.category_eu().code()),
+        ClassEU: CEnum::from(m.class_eu().code()),
         OperatorAltitudeGeo: m.operator_altitude_geo().wire_metres(),
         Timestamp: m.timestamp().0,
     };
@@ -205,7 +205,7 @@ pub fn decode_system(bytes: &Bytes, out: &mut ODID_System_data) -> Result<(), De
 /// `decodeOperatorIDMessage`.
 pub fn decode_operator_id(bytes: &Bytes, out: &mut ODID_OperatorID_data) -> Result<(), DecodeError> {
     let m = OperatorId::decode(bytes)?;
-    out.OperatorIdType = c_int::from(m.operator_id_type().code());
+    out.OperatorIdType = CEnum::from(m.operator_id_type().code());
     fill(&mut out.OperatorId, until_nul(m.text()));
     Ok(())
 }
@@ -227,7 +227,7 @@ pub fn decode_into_uas(bytes: &Bytes, uas: &mut ODID_UAS_Data) -> c_int {
     let [byte0, byte1, ..] = *bytes;
     let ok = match message_type(byte0) {
         0 => {
-            let id_type = c_int::from(byte1 >> 4);
+            let id_type = CEnum::from(byte1 >> 4);
             let slot = uas.BasicID.iter().position(|b| b.IDType == 0 || b.IDType == id_type);
             match slot.and_then(|i| Some((uas.BasicID.get_mut(i)?, uas.BasicIDValid.get_mut(i)?))) {
                 Some((basic, valid)) => decode_basic_id(bytes, basic).is_ok() && set(valid),

@@ -59,6 +59,7 @@ use types::*;
 /// # Safety
 /// A non-NULL, aligned `p` must point to a readable `T` (the C API's contract).
 unsafe fn read<T>(p: *const T) -> Option<T> {
+    require_caller_layout();
     if p.is_null() || !p.is_aligned() {
         return None;
     }
@@ -71,6 +72,7 @@ unsafe fn read<T>(p: *const T) -> Option<T> {
 /// # Safety
 /// A non-NULL, aligned `p` must point to writable memory for a `T`.
 unsafe fn write<T>(p: *mut T, value: T) -> bool {
+    require_caller_layout();
     if p.is_null() || !p.is_aligned() {
         return false;
     }
@@ -434,12 +436,12 @@ pub unsafe extern "C" fn decodeOperatorIDMessage(
 /// # Safety
 /// `inEncoded` and `idType` are NULL or point to their types.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn getBasicIDType(inEncoded: *const ODID_BasicID_encoded, idType: *mut c_int) -> c_int {
+pub unsafe extern "C" fn getBasicIDType(inEncoded: *const ODID_BasicID_encoded, idType: *mut CEnum) -> c_int {
     // SAFETY: the caller's contract, passed on.
     let Some(message) = (unsafe { read(inEncoded) }) else { return ODID_FAIL };
     let Ok(basic_id) = ridx::BasicId::decode(&message.rawData) else { return ODID_FAIL };
     // SAFETY: the caller's contract, passed on.
-    if unsafe { write(idType, c_int::from(basic_id.id_type().code())) } { ODID_SUCCESS } else { ODID_FAIL }
+    if unsafe { write(idType, CEnum::from(basic_id.id_type().code())) } { ODID_SUCCESS } else { ODID_FAIL }
 }
 
 /// `getAuthPageNum`: the page number of an encoded Auth message (page 0's
@@ -680,7 +682,7 @@ pub extern "C" fn createEnumTimestampAccuracy(accuracy: f32) -> c_int {
 
 /// The class of a C enum value, or `None` outside 0..=15 (the reference's
 /// `default:` branch).
-fn class<T>(value: c_int, make: fn(i64) -> Result<T, ridx::EncodeError>) -> Option<T> {
+fn class<T>(value: CEnum, make: fn(i64) -> Result<T, ridx::EncodeError>) -> Option<T> {
     make(i64::from(value)).ok()
 }
 
@@ -688,25 +690,25 @@ fn class<T>(value: c_int, make: fn(i64) -> Result<T, ridx::EncodeError>) -> Opti
 /// unassigned classes give 18520 as in the reference. 4 NM gives 7408 m
 /// (the reference's 7808 is a typo this library does not reproduce).
 #[unsafe(no_mangle)]
-pub extern "C" fn decodeHorizontalAccuracy(accuracy: c_int) -> f32 {
+pub extern "C" fn decodeHorizontalAccuracy(accuracy: CEnum) -> f32 {
     class(accuracy, ridx::HorizontalAccuracy::try_from_i64).and_then(|c| c.bound_metres()).unwrap_or(18520.0)
 }
 
 /// `decodeVerticalAccuracy`: metres; unknown and unassigned give 150.
 #[unsafe(no_mangle)]
-pub extern "C" fn decodeVerticalAccuracy(accuracy: c_int) -> f32 {
+pub extern "C" fn decodeVerticalAccuracy(accuracy: CEnum) -> f32 {
     class(accuracy, ridx::VerticalAccuracy::try_from_i64).and_then(|c| c.bound_metres()).unwrap_or(150.0)
 }
 
 /// `decodeSpeedAccuracy`: m/s; unknown and unassigned give 10.
 #[unsafe(no_mangle)]
-pub extern "C" fn decodeSpeedAccuracy(accuracy: c_int) -> f32 {
+pub extern "C" fn decodeSpeedAccuracy(accuracy: CEnum) -> f32 {
     class(accuracy, ridx::SpeedAccuracy::try_from_i64).and_then(|c| c.bound_metres_per_second()).unwrap_or(10.0)
 }
 
 /// `decodeTimestampAccuracy`: seconds; unknown gives 0.
 #[unsafe(no_mangle)]
-pub extern "C" fn decodeTimestampAccuracy(accuracy: c_int) -> f32 {
+pub extern "C" fn decodeTimestampAccuracy(accuracy: CEnum) -> f32 {
     class(accuracy, ridx::TimestampAccuracy::try_from_i64).and_then(|c| c.bound_seconds()).unwrap_or(0.0)
 }
 

@@ -1,14 +1,27 @@
 //! The C types of `opendroneid.h`, field for field (C_API.md, "Structures").
 //!
-//! C enums are `int`-sized and a C caller may store any `int` in one, so every
-//! enum-typed field is a [`c_int`] here, never a Rust enum (a Rust enum
-//! holding an undeclared value would be undefined behaviour). `char` arrays
+//! Every enum-typed field is a [`CEnum`], never a Rust enum (a C caller may
+//! store any value of the enum's storage type in one, and a Rust enum holding
+//! an undeclared value would be undefined behaviour). [`CEnum`] is `int` on
+//! hosts and wherever C enums are `int`-sized; with the feature `short-enums`
+//! it is a byte, the layout arm-none-eabi-gcc gives by default
+//! (`-fshort-enums`: every ODID enum's values fit in `unsigned char`). `char` arrays
 //! are `u8` arrays: same size and alignment as C `char` on every target.
 //! The layouts are pinned by the tests at the bottom of this file and by the
 //! `_Static_assert`s in `include/opendroneid.h`.
 #![allow(non_camel_case_types, non_snake_case)]
 
 use core::ffi::c_int;
+
+/// The storage of a C enum in the structs: `int` (C_API.md's table; x86-64,
+/// arm-linux-gnueabihf, arm-none-eabi with `-fno-short-enums`).
+#[cfg(not(feature = "short-enums"))]
+pub type CEnum = c_int;
+/// The storage of a C enum in the structs: one byte, as arm-none-eabi-gcc
+/// lays out an enum whose values fit in `unsigned char` under its default
+/// `-fshort-enums` (C_API.md, "ARM enums").
+#[cfg(feature = "short-enums")]
+pub type CEnum = u8;
 
 /// Bytes of one message on the wire (`ODID_MESSAGE_SIZE`).
 pub const ODID_MESSAGE_SIZE: usize = 25;
@@ -39,8 +52,8 @@ pub const NEG_ENOMEM: c_int = -12;
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_BasicID_data {
-    pub UAType: c_int,
-    pub IDType: c_int,
+    pub UAType: CEnum,
+    pub IDType: CEnum,
     pub UASID: [u8; ODID_ID_SIZE + 1],
 }
 
@@ -48,7 +61,7 @@ pub struct ODID_BasicID_data {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_Location_data {
-    pub Status: c_int,
+    pub Status: CEnum,
     pub Direction: f32,
     pub SpeedHorizontal: f32,
     pub SpeedVertical: f32,
@@ -56,13 +69,13 @@ pub struct ODID_Location_data {
     pub Longitude: f64,
     pub AltitudeBaro: f32,
     pub AltitudeGeo: f32,
-    pub HeightType: c_int,
+    pub HeightType: CEnum,
     pub Height: f32,
-    pub HorizAccuracy: c_int,
-    pub VertAccuracy: c_int,
-    pub BaroAccuracy: c_int,
-    pub SpeedAccuracy: c_int,
-    pub TSAccuracy: c_int,
+    pub HorizAccuracy: CEnum,
+    pub VertAccuracy: CEnum,
+    pub BaroAccuracy: CEnum,
+    pub SpeedAccuracy: CEnum,
+    pub TSAccuracy: CEnum,
     pub TimeStamp: f32,
 }
 
@@ -71,7 +84,7 @@ pub struct ODID_Location_data {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_Auth_data {
     pub DataPage: u8,
-    pub AuthType: c_int,
+    pub AuthType: CEnum,
     pub LastPageIndex: u8,
     pub Length: u8,
     pub Timestamp: u32,
@@ -82,7 +95,7 @@ pub struct ODID_Auth_data {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_SelfID_data {
-    pub DescType: c_int,
+    pub DescType: CEnum,
     pub Desc: [u8; ODID_STR_SIZE + 1],
 }
 
@@ -90,16 +103,16 @@ pub struct ODID_SelfID_data {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_System_data {
-    pub OperatorLocationType: c_int,
-    pub ClassificationType: c_int,
+    pub OperatorLocationType: CEnum,
+    pub ClassificationType: CEnum,
     pub OperatorLatitude: f64,
     pub OperatorLongitude: f64,
     pub AreaCount: u16,
     pub AreaRadius: u16,
     pub AreaCeiling: f32,
     pub AreaFloor: f32,
-    pub CategoryEU: c_int,
-    pub ClassEU: c_int,
+    pub CategoryEU: CEnum,
+    pub ClassEU: CEnum,
     pub OperatorAltitudeGeo: f32,
     pub Timestamp: u32,
 }
@@ -108,7 +121,7 @@ pub struct ODID_System_data {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ODID_OperatorID_data {
-    pub OperatorIdType: c_int,
+    pub OperatorIdType: CEnum,
     pub OperatorId: [u8; ODID_ID_SIZE + 1],
 }
 
@@ -172,7 +185,74 @@ pub struct ODID_MessagePack_encoded {
     pub Messages: [ODID_Message_encoded; ODID_PACK_MAX_MESSAGES],
 }
 
-#[cfg(test)]
+/// The short-enum layout, pinned at compile time on the target the library is
+/// built for (the thumbv7em build of `.ci/arm-abi` compiles these). The
+/// numbers are arm-none-eabi-gcc's for C_API.md's reference declarations
+/// (`tests/arm/reference_layout.h`, default flags); `.ci/arm-abi` checks the
+/// header against that compiler's own layout of those declarations.
+#[cfg(feature = "short-enums")]
+const _: () = {
+    use core::mem::{offset_of, size_of};
+    assert!(size_of::<CEnum>() == 1);
+    assert!(size_of::<ODID_BasicID_data>() == 23);
+    assert!(offset_of!(ODID_BasicID_data, IDType) == 1);
+    assert!(offset_of!(ODID_BasicID_data, UASID) == 2);
+    assert!(size_of::<ODID_Location_data>() == 64);
+    assert!(offset_of!(ODID_Location_data, Latitude) == 16);
+    assert!(offset_of!(ODID_Location_data, HeightType) == 40);
+    assert!(offset_of!(ODID_Location_data, Height) == 44);
+    assert!(offset_of!(ODID_Location_data, HorizAccuracy) == 48);
+    assert!(offset_of!(ODID_Location_data, TSAccuracy) == 52);
+    assert!(offset_of!(ODID_Location_data, TimeStamp) == 56);
+    assert!(size_of::<ODID_Auth_data>() == 32);
+    assert!(offset_of!(ODID_Auth_data, AuthType) == 1);
+    assert!(offset_of!(ODID_Auth_data, Timestamp) == 4);
+    assert!(offset_of!(ODID_Auth_data, AuthData) == 8);
+    assert!(size_of::<ODID_SelfID_data>() == 25);
+    assert!(size_of::<ODID_System_data>() == 48);
+    assert!(offset_of!(ODID_System_data, CategoryEU) == 36);
+    assert!(offset_of!(ODID_System_data, ClassEU) == 37);
+    assert!(offset_of!(ODID_System_data, Timestamp) == 44);
+    assert!(size_of::<ODID_OperatorID_data>() == 22);
+    assert!(size_of::<ODID_UAS_Data>() == 752);
+    assert!(offset_of!(ODID_UAS_Data, Location) == 48);
+    assert!(offset_of!(ODID_UAS_Data, Auth) == 112);
+    assert!(offset_of!(ODID_UAS_Data, System) == 656);
+    assert!(offset_of!(ODID_UAS_Data, BasicIDValid) == 726);
+    assert!(offset_of!(ODID_UAS_Data, OperatorIDValid) == 747);
+};
+
+// The layout this library was built for, as a symbol it needs from its C
+// callers: `opendroneid.h` defines `ridx_odid_caller_short_enums` in every file
+// compiled with one-byte enums and `ridx_odid_caller_int_enums` in every file
+// compiled with int-sized ones (its section "The ABI, pinned"). A caller
+// compiled with the other enum size then fails to link, naming the symbol,
+// instead of the two sides reading each other's structs at the wrong offsets.
+// The reference sits in `read`/`write` (lib.rs), which every function taking
+// a struct goes through, so `--gc-sections` cannot drop it. Only on bare
+// metal for the int layout: on a host the Rust tests and dynamic loaders
+// (ctypes, dlopen) call the library without the header.
+#[cfg(feature = "short-enums")]
+unsafe extern "C" {
+    static ridx_odid_caller_short_enums: u8;
+}
+#[cfg(all(not(feature = "short-enums"), target_os = "none"))]
+unsafe extern "C" {
+    static ridx_odid_caller_int_enums: u8;
+}
+
+/// Keeps the reference to the caller's layout marker (see above): two
+/// instructions, the symbol's address.
+#[inline(always)]
+pub(crate) fn require_caller_layout() {
+    #[cfg(feature = "short-enums")]
+    core::hint::black_box(&raw const ridx_odid_caller_short_enums);
+    #[cfg(all(not(feature = "short-enums"), target_os = "none"))]
+    core::hint::black_box(&raw const ridx_odid_caller_int_enums);
+}
+
+// The table below is the int layout's.
+#[cfg(all(test, not(feature = "short-enums")))]
 mod tests {
     //! C_API.md's table, as Rust sees it: sizes, alignments and the offset of
     //! every field. The header holds the same numbers as `_Static_assert`s.
