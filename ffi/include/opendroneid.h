@@ -520,6 +520,9 @@ extern const unsigned char ODID_ABI_MARKER;
 #if defined(__GNUC__)
 __attribute__((weak))
 #endif
+#if defined(__cplusplus)
+extern /* a const at namespace scope is file-local in C++ without it */
+#endif
 const unsigned char ODID_ABI_MARKER = ODID_ABI(4, 1);
 #undef ODID_ABI
 #undef ODID_ABI_MARKER

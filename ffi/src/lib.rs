@@ -72,7 +72,6 @@ unsafe fn read<T>(p: *const T) -> Option<T> {
 /// # Safety
 /// A non-NULL, aligned `p` must point to writable memory for a `T`.
 unsafe fn write<T>(p: *mut T, value: T) -> bool {
-    require_caller_layout();
     if p.is_null() || !p.is_aligned() {
         return false;
     }

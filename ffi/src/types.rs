@@ -228,8 +228,9 @@ const _: () = {
 // compiled with int-sized ones (its section "The ABI, pinned"). A caller
 // compiled with the other enum size then fails to link, naming the symbol,
 // instead of the two sides reading each other's structs at the wrong offsets.
-// The reference sits in `read`/`write` (lib.rs), which every function taking
-// a struct goes through, so `--gc-sections` cannot drop it. Only on bare
+// The reference sits in `read` (lib.rs), which every encoder, decoder and
+// pack function goes through, so `--gc-sections` cannot drop it (8 bytes a
+// call site: 0.2 KB of the whole API's flash; `write` as well doubled that). Only on bare
 // metal for the int layout: on a host the Rust tests and dynamic loaders
 // (ctypes, dlopen) call the library without the header.
 #[cfg(feature = "short-enums")]

@@ -6,13 +6,17 @@
  * the short-enums build and once with -fno-short-enums against the int build;
  * run under qemu-arm when present (linux_user_entry.c: the entry point and
  * app_print). A struct laid out differently on the two sides shows up as a
- * wrong field here. Exit status 0 and "... OK" on success.
+ * wrong field here. Exit status 0 and "... OK" on success. It is C++ as well:
+ * .ci/arm-abi also builds it with arm-none-eabi-g++ (the header's C++ path).
  */
 #include <math.h>
 #include <string.h>
 #include "opendroneid.h"
 
-void app_print(const char *text); /* the platform's output */
+#ifdef __cplusplus
+extern "C"
+#endif
+    void app_print(const char *text); /* the platform's output */
 
 static int failures;
 
