@@ -6,6 +6,8 @@ pub mod input;
 #[cfg(feature = "pcap")]
 pub mod interface;
 pub mod live;
+#[cfg(feature = "serve")]
+pub mod serve;
 pub mod study;
 
 use std::string::{String, ToString};

@@ -102,6 +102,35 @@ enum Command {
         #[arg(long, requires = "conflicts", default_value = "remote_id")]
         profile: String,
     },
+    /// Serve the web page on a local address and push the live view of a capture
+    /// stream to it (aircraft, verdicts, conflicts) as Server-Sent Events.
+    #[cfg(feature = "serve")]
+    Serve {
+        /// The capture (as `ridx capture` reads it); `-` (the default) reads standard input as it arrives.
+        #[arg(default_value = "-")]
+        file: std::path::PathBuf,
+        /// Follow a growing file like `tail -f`.
+        #[arg(long)]
+        follow: bool,
+        /// Where to listen; 127.0.0.1 (this machine only) unless you choose otherwise; port 0 picks a free one.
+        #[arg(long, default_value = "127.0.0.1:8421")]
+        bind: std::net::SocketAddr,
+        /// The page's folder (built with web/build.sh).
+        #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../web/dist"))]
+        dist: std::path::PathBuf,
+        /// The policy of the radii and overrides.
+        #[arg(long, default_value = "conservative")]
+        policy: String,
+        /// The uNMAC profile of the live conflict alerts.
+        #[arg(long, default_value = "remote_id")]
+        profile: String,
+        /// Key file of trusted DRIP keys (lines `DET-hex public-key-hex`).
+        #[arg(long)]
+        trusted_keys: Option<std::path::PathBuf>,
+        /// Event streams (browser tabs) served at once.
+        #[arg(long, default_value_t = 16)]
+        max_clients: usize,
+    },
     /// The paper's flight study: conflicts and collisions per flight hour per
     /// profile, density and Δt (spec/study.md). No arguments: the built-in run.
     Simulate(Box<SimulateArgs>),
@@ -300,6 +329,23 @@ fn main() -> ExitCode {
                 }
             }
         }
+        #[cfg(feature = "serve")]
+        Command::Serve { file, follow, bind, dist, policy, profile, trusted_keys, max_clients } => {
+            let settings = cli::trust::policy_from_name(&policy).and_then(|p| {
+                Ok((
+                    p,
+                    cli::trust::trust_from_key_file(trusted_keys.as_deref())?,
+                    cli::live::profile_from_name(&profile)?,
+                ))
+            });
+            match settings {
+                Ok((policy, trust, profile)) => serve(file, follow, bind, dist, policy, trust, profile, max_clients),
+                Err(e) => {
+                    eprintln!("ridx serve: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Command::Simulate(args) => simulate(&args),
         Command::Merge { paths, json, out } => match cli::study::merge_files(&paths) {
             Ok((config, counts)) => finish_study(&config, &counts, json, &out, None),
@@ -479,6 +525,112 @@ fn capture_live(
     }
     eprintln!("ridx capture: {path}: {}", reader.summary());
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}
+
+/// What the reading thread of `ridx serve` shares with the pushing one.
+#[cfg(feature = "serve")]
+struct LiveState {
+    live: ridx::receiving::Live,
+    tracks: ridx::json_lines::map::TrackLog,
+    frames: std::collections::VecDeque<serde_json::Value>,
+    frame_count: u64,
+    changed: bool,
+    ended: Option<String>,
+}
+
+/// Frames of the live view's list (the latest ones).
+#[cfg(feature = "serve")]
+const LIVE_FRAMES_LISTED: usize = 200;
+
+/// `ridx serve`: one thread reads the capture into the live receiver, this
+/// one pushes its view to the page's event streams at most every
+/// `PUSH_EVERY`, and the server's thread answers the browsers.
+#[cfg(feature = "serve")]
+#[allow(clippy::too_many_arguments)]
+fn serve(
+    file: std::path::PathBuf,
+    follow: bool,
+    bind: std::net::SocketAddr,
+    dist: std::path::PathBuf,
+    policy: ridx::evaluation::Policy,
+    trust: ridx::trust::Trust,
+    profile: ridx::evaluation::Profile,
+    max_clients: usize,
+) -> ExitCode {
+    use std::sync::{Arc, Mutex};
+    let name = file.display().to_string();
+    let config = cli::serve::ServeConfig { bind, dist, max_clients, source: name.clone() };
+    let mut server = match cli::serve::Server::start(config) {
+        Ok(server) => server,
+        Err(e) => {
+            eprintln!("ridx serve: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    eprintln!("ridx serve: http://{}/ (the live view of {name})", server.address());
+    let state = Arc::new(Mutex::new(LiveState {
+        live: ridx::receiving::Live::new(cli::live::live_config(true, profile, policy), trust.clone()),
+        tracks: ridx::json_lines::map::TrackLog::new(),
+        frames: std::collections::VecDeque::new(),
+        frame_count: 0,
+        changed: true,
+        ended: None,
+    }));
+    {
+        let state = Arc::clone(&state);
+        std::thread::spawn(move || {
+            let ended = match open_file(Some(&file), follow) {
+                Err(e) => e,
+                Ok((name, mut source)) => {
+                    let (mut events, mut last_time) = (Vec::new(), 0.0);
+                    for packet in source.by_ref() {
+                        let Ok(packet) = packet else { continue };
+                        let Some(frame) = packet.remote_id() else { continue };
+                        last_time = packet.time.unwrap_or(last_time);
+                        let line = cli::capture_line(&packet).and_then(|l| serde_json::from_str(&l).ok());
+                        let Ok(mut s) = state.lock() else { return };
+                        let s = &mut *s;
+                        events.clear();
+                        if let Some(outcome) = s.live.receive(last_time, &frame, &mut events) {
+                            s.tracks.record(s.live.tracker(), &outcome, last_time);
+                        }
+                        s.frame_count += 1;
+                        s.frames.extend(line);
+                        if s.frames.len() > LIVE_FRAMES_LISTED {
+                            s.frames.pop_front();
+                        }
+                        s.changed = true;
+                    }
+                    format!("{name}: {}", source.summary())
+                }
+            };
+            eprintln!("ridx serve: {ended}");
+            if let Ok(mut s) = state.lock() {
+                s.ended = Some(ended);
+                s.changed = true;
+            }
+        });
+    }
+    loop {
+        std::thread::sleep(cli::serve::PUSH_EVERY);
+        let Ok(mut s) = state.lock() else { break };
+        if !s.changed {
+            continue;
+        }
+        s.changed = false;
+        let mut view = ridx::json_lines::map::map_view(s.live.tracker(), &trust, policy, &s.tracks);
+        view.insert("format".into(), "live".into());
+        view.insert("source".into(), name.clone().into());
+        view.insert("frame_count".into(), s.frame_count.into());
+        view.insert("frames".into(), serde_json::Value::Array(s.frames.iter().cloned().collect()));
+        view.insert("alerts".into(), serde_json::to_value(s.live.conflicts().collect::<Vec<_>>()).unwrap_or_default());
+        view.insert("ended".into(), s.ended.clone().into());
+        drop(s);
+        server.publish(serde_json::Value::Object(view).to_string());
+        server.flush();
+    }
+    server.wait();
+    ExitCode::FAILURE
 }
 
 fn simulate(args: &SimulateArgs) -> ExitCode {

@@ -145,6 +145,17 @@
     $("capture-summary").dataset.aircraft = String(answer.aircraft.length);
     $("capture-summary").dataset.frames = String(answer.frame_count);
     for (const e of answer.errors || []) out.append(el("p", { class: "error", text: e }));
+    // The scene's judgement (across aircraft): alarms, shared transmitters.
+    const scene = answer.scene || {};
+    const alarms = (scene.alarms || []).map((a) => `${a.alarm} ×${a.count}: aircraft ${a.aircraft.map((x) => "#" + x).join(", ")}`);
+    out.append(el("p", { id: "scene-alarms", "data-alarms": (scene.alarms || []).map((a) => a.alarm).join(",") },
+      alarms.length ? `Scene alarms: ${alarms.join("; ")}` : "Scene: no alarm"));
+    if (answer.alerts) {
+      const list = el("ul", { id: "live-alerts", "aria-label": "Live conflict alerts" });
+      for (const a of answer.alerts) list.append(el("li", { "data-pair": `${a.aircraft[0]}-${a.aircraft[1]}`,
+        text: `t=${fmt(a.time, 1)} #${a.aircraft[0]} – #${a.aircraft[1]}: ${fmt(a.distance_m, 1)} m, radius ${fmt(a.radius_m, 1)} m (${a.profile}, ${a.policy})` }));
+      out.append(el("h3", { text: `Live conflict alerts (${answer.alerts.length})` }), list);
+    }
 
     // Aircraft.
     const at = el("table", { id: "aircraft-table" });
@@ -478,9 +489,13 @@
     fetch("api/status", { cache: "no-store" }).then((r) => (r.ok ? r.json() : null)).then((status) => {
       if (!status || status.service !== "ridx serve") return;
       const source = new EventSource("api/events");
+      let views = 0;
       source.addEventListener("scene", (e) => {
-        setMode("live", `Live: ${status.source || "receiving"}`);
-        renderCapture(JSON.parse(e.data));
+        const view = JSON.parse(e.data);
+        views++;
+        setMode("live", `Live: ${status.source === "-" ? "standard input" : status.source}${view.ended ? " (ended)" : ""} · ${view.frame_count} frames`);
+        document.body.dataset.liveViews = String(views);
+        renderCapture(view);
       });
       source.onerror = () => setMode("live-lost", "Live stream lost; retrying…");
     }).catch(() => {});

@@ -7,23 +7,21 @@
 
 #![forbid(unsafe_code)]
 
-use serde_json::{Map, Value, json};
+use serde_json::{Value, json};
 use wasm_bindgen::prelude::wasm_bindgen;
 
+use ridx::Message;
 use ridx::capture::CaptureReader;
-use ridx::evaluation::projection::LocalFrame;
-use ridx::evaluation::{AircraftTerms, Parameters, Policy, Profile, distance_m, trusted_pair_radius};
-use ridx::json_lines::{self, trust::aircraft_json_with_trust};
-use ridx::tracker::{AircraftId, FrameOutcome, Tracker};
+use ridx::evaluation::{Policy, Profile};
+use ridx::json_lines::{
+    self,
+    map::{TrackLog, map_view},
+};
+use ridx::tracker::Tracker;
 use ridx::trust::Trust;
-use ridx::{Message, MessageType};
 
 /// Frames listed in a capture's answer; the rest are counted.
 pub const MAX_FRAMES_LISTED: usize = 5_000;
-/// Points kept per track; a longer track keeps every second point, then every fourth, …
-pub const MAX_TRACK_POINTS: usize = 2_000;
-/// Aircraft whose pairs are evaluated (the first ones heard): 200 aircraft are 19,900 pairs.
-pub const MAX_PAIRED_AIRCRAFT: usize = 200;
 /// Lines of one decode or encode request.
 pub const MAX_LINES: usize = 1_000;
 
@@ -185,34 +183,6 @@ pub fn profiles() -> String {
     Value::Array(Profile::REPORT_ORDER.iter().map(|p| Value::String(p.as_str().into())).collect()).to_string()
 }
 
-/// A track, thinned to at most [`MAX_TRACK_POINTS`].
-#[derive(Default)]
-struct Track {
-    points: Vec<[f64; 3]>,
-    stride: u64,
-    seen: u64,
-}
-
-impl Track {
-    fn push(&mut self, point: [f64; 3]) {
-        let stride = self.stride.max(1);
-        if self.seen.is_multiple_of(stride) {
-            if self.points.len() >= MAX_TRACK_POINTS {
-                let mut i = 0;
-                self.points.retain(|_| {
-                    i += 1;
-                    i % 2 == 1
-                });
-                self.stride = stride * 2;
-            }
-            if self.seen.is_multiple_of(self.stride.max(1)) {
-                self.points.push(point);
-            }
-        }
-        self.seen += 1;
-    }
-}
-
 /// Reads a capture (everything `ridx capture` reads) and answers with what
 /// the page shows: the frames (`ridx capture` lines, the first
 /// [`MAX_FRAMES_LISTED`]), the aircraft (`ridx capture --aircraft --json`
@@ -233,9 +203,7 @@ pub fn read_capture(bytes: &[u8], policy: &str) -> String {
     let mut frames = Vec::new();
     let mut frame_count = 0u64;
     let mut errors = Vec::new();
-    // One track per aircraft and transmitter: a cloned ID heard from two
-    // places is two tracks, not one zigzag.
-    let mut tracks: std::collections::BTreeMap<(u64, [u8; 6]), Track> = Default::default();
+    let mut tracks = TrackLog::new();
     let mut last_time = 0.0;
     for packet in reader.by_ref() {
         let packet = match packet {
@@ -258,92 +226,14 @@ pub fn read_capture(bytes: &[u8], policy: &str) -> String {
             frames.push(parse_or_string(&line));
         }
         last_time = packet.time.unwrap_or(last_time);
-        if let FrameOutcome::Tracked { aircraft, .. } = tracker.receive_frame(last_time, &frame)
-            && let Some(a) = tracker.get(aircraft)
-            && let Some((location, received)) = a.location()
-            && received.time == last_time
-            && location.latitude().degrees().abs() <= 90.0
-        {
-            let point = [location.latitude().degrees(), location.longitude().degrees(), last_time];
-            tracks.entry((aircraft.0, received.address)).or_default().push(point);
-        }
+        let outcome = tracker.receive_frame(last_time, &frame);
+        tracks.record(&tracker, &outcome, last_time);
     }
-    let trust = Trust::new();
-    let aircraft: Vec<Value> =
-        tracker.aircraft().map(|a| parse_or_string(&aircraft_json_with_trust(a, &trust, policy))).collect();
-    let ids: Vec<AircraftId> = tracker.aircraft().map(|a| a.id()).collect();
-    let mut track_json = Map::new();
-    let mut operators = Map::new();
-    for id in &ids {
-        let of_id: Vec<Value> = tracks
-            .range((id.0, [0; 6])..=(id.0, [0xFF; 6]))
-            .map(|((_, address), t)| json!({"address": json_lines::address_text(address), "points": t.points}))
-            .collect();
-        track_json.insert(id.0.to_string(), Value::Array(of_id));
-        let system = tracker.get(*id).and_then(|a| a.latest(MessageType::System)).map(|r| r.message);
-        if let Some(Message::System(s)) = system {
-            let (lat, lon) = (s.operator_latitude().degrees(), s.operator_longitude().degrees());
-            if lat != 0.0 || lon != 0.0 {
-                operators.insert(id.0.to_string(), json!([lat, lon]));
-            }
-        }
-    }
-    let (shares, pairs) = scene(&tracker, &trust, policy);
-    json!({
-        "format": reader.format(), "stats": reader.stats().to_string(), "errors": errors,
-        "frame_count": frame_count, "frames": frames, "aircraft": aircraft,
-        "tracks": track_json, "operators": operators, "shares": shares, "pairs": pairs,
-        "policy": policy.as_str(),
-    })
-    .to_string()
-}
-
-/// Each aircraft's share of a pair radius per profile (half its airframe,
-/// its localization, its speed times its interval: two shares' circles
-/// overlap where the pair radius exceeds the distance, Candidate 3's
-/// closing-speed term aside), and each pair's radii under `policy`.
-fn scene(tracker: &Tracker, trust: &Trust, policy: Policy) -> (Map<String, Value>, Vec<Value>) {
-    let params = Parameters::default();
-    let judged: Vec<_> = tracker
-        .aircraft()
-        .take(MAX_PAIRED_AIRCRAFT)
-        .filter_map(|a| {
-            let (location, _) = a.location()?;
-            let frame = LocalFrame::new(location.latitude().degrees(), location.longitude().degrees())?;
-            let assessment = trust.assess(a);
-            Some((a, frame, assessment))
-        })
-        .collect();
-    let mut shares = Map::new();
-    let mut pairs = Vec::new();
-    for (i, (a, frame, xa)) in judged.iter().enumerate() {
-        if let Some((ja, _)) = Trust::judge(a, frame, xa) {
-            let mut per_profile = Map::new();
-            for p in Profile::REPORT_ORDER {
-                let (state, _) = ridx::evaluation::apply_policy(policy, &ja, &params);
-                let t = AircraftTerms::resolve(p, &state, &params);
-                let share = t.airframe_m / 2.0 + t.localization_m + t.speed_mps * t.interval_s;
-                per_profile.insert(p.as_str().into(), json!(share));
-            }
-            shares.insert(a.id().0.to_string(), Value::Object(per_profile));
-        }
-        for (b, _, xb) in judged.iter().skip(i + 1) {
-            // Both in A's frame, as `ridx unmac` does.
-            let (Some((ja, _)), Some((jb, _))) = (Trust::judge(a, frame, xa), Trust::judge(b, frame, xb)) else {
-                continue;
-            };
-            let distance = distance_m(&ja.state, &jb.state);
-            let mut profiles = Map::new();
-            for p in Profile::REPORT_ORDER {
-                let r = trusted_pair_radius(policy, p, &ja, &jb, &params).radius;
-                profiles.insert(
-                    p.as_str().into(),
-                    json!({"radius_m": r.radius_m, "airframe_m": r.airframe_m, "localization_m": r.localization_m,
-                           "mobility_m": r.mobility_m, "violated": r.is_violated_by(distance)}),
-                );
-            }
-            pairs.push(json!({"a": a.id().0, "b": b.id().0, "distance_m": distance, "profiles": profiles}));
-        }
-    }
-    (shares, pairs)
+    let mut view = map_view(&tracker, &Trust::new(), policy, &tracks);
+    view.insert("format".into(), json!(reader.format()));
+    view.insert("stats".into(), json!(reader.stats().to_string()));
+    view.insert("errors".into(), Value::Array(errors));
+    view.insert("frame_count".into(), json!(frame_count));
+    view.insert("frames".into(), Value::Array(frames));
+    Value::Object(view).to_string()
 }

@@ -234,3 +234,70 @@ test("accessible and phone-sized: every control labelled, keyboard reaches the d
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+// A pcap file's global header and its records, so it can be fed in parts.
+function pcapParts(file) {
+  const bytes = readFileSync(file);
+  const header = bytes.subarray(0, 24);
+  const records = [];
+  for (let at = 24; at + 16 <= bytes.length;) {
+    const seconds = bytes.readUInt32LE(at) + bytes.readUInt32LE(at + 4) / 1e6;
+    const length = bytes.readUInt32LE(at + 8);
+    records.push({ seconds, bytes: bytes.subarray(at, at + 16 + length) });
+    at += 16 + length;
+  }
+  return { header, records };
+}
+
+test("ridx serve fed by a pipe: the page switches to live mode and updates without reload", async () => {
+  const { spawn } = await import("node:child_process");
+  const server = spawn(bin, ["serve", "--bind", "127.0.0.1:0"], { stdio: ["pipe", "ignore", "pipe"] });
+  const dir = mkdtempSync(path.join(tmpdir(), "ridx-web-live-"));
+  let live;
+  try {
+    const address = await new Promise((resolve, reject) => {
+      let err = "";
+      const timer = setTimeout(() => reject(new Error(`ridx serve did not start: ${err}`)), 15000);
+      server.stderr.on("data", (d) => {
+        err += d;
+        const m = err.match(/http:\/\/127\.0\.0\.1:\d+\//);
+        if (m) { clearTimeout(timer); resolve(m[0]); }
+      });
+      server.on("exit", (code) => reject(new Error(`ridx serve exited ${code}: ${err}`)));
+    });
+    const { header, records } = pcapParts(path.join(scenes, "conflict.pcap"));
+    const t0 = records[0].seconds;
+    // The first 5 s: three aircraft, A and B still 420 m apart.
+    server.stdin.write(header);
+    for (const r of records.filter((r) => r.seconds - t0 < 5)) server.stdin.write(r.bytes);
+
+    live = await chromium.launchPersistentContext(dir, { executablePath: "/usr/bin/chromium", headless: true, args: CHROMIUM_ARGS });
+    const page = await live.newPage();
+    const problems = [];
+    page.on("pageerror", (e) => problems.push(e.message));
+    await page.goto(address);
+    await page.waitForSelector("#mode[data-mode=live]", { timeout: 20000 });
+    await page.waitForFunction(() => document.querySelector("#capture-summary")?.dataset.aircraft === "3", null, { timeout: 20000 });
+    assert.equal(await page.locator("#map line.conflict").count(), 0, "no conflict yet");
+    await page.evaluate(() => { window.notReloaded = true; });
+
+    // The rest: A and B close to 60 m.
+    for (const r of records.filter((r) => r.seconds - t0 >= 5)) server.stdin.write(r.bytes);
+    await page.waitForSelector('#map line.conflict[data-pair="0-1"]', { state: "attached", timeout: 20000 });
+    assert.equal(await page.evaluate(() => window.notReloaded), true, "the same document, updated");
+    assert.match(await page.textContent("#mode"), /Live: standard input/);
+    // The live receiver's own alert for the pair.
+    await page.waitForSelector('#live-alerts li[data-pair="0-1"]', { state: "attached", timeout: 20000 });
+    assert.ok(Number(await page.evaluate(() => document.body.dataset.liveViews)) >= 2);
+    await page.locator("#map").screenshot({ path: path.join(shots, "live-map.png") });
+    // Read only: no write endpoint.
+    const post = await page.evaluate(async () => (await fetch("api/events", { method: "POST" })).status);
+    assert.equal(post, 405);
+    assert.deepEqual(problems, []);
+  } finally {
+    await live?.close();
+    server.stdin.end();
+    server.kill();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

@@ -10,6 +10,9 @@ pub mod hex;
 pub mod input;
 #[cfg(feature = "trust")]
 #[cfg_attr(docsrs, doc(cfg(feature = "trust")))]
+pub mod map;
+#[cfg(feature = "trust")]
+#[cfg_attr(docsrs, doc(cfg(feature = "trust")))]
 pub mod trust;
 
 use serde_json::{Value, json};
