@@ -1,14 +1,18 @@
 //! The command-line tool's logic, as functions the binary and the tests share
 //! (feature `cli`).
 
+pub mod dji;
 pub mod figures;
 pub mod input;
 #[cfg(feature = "pcap")]
 pub mod interface;
 pub mod live;
+#[cfg(feature = "mqtt")]
+pub mod mqtt;
 #[cfg(feature = "serve")]
 pub mod serve;
 pub mod study;
+pub mod vendor;
 
 use std::string::{String, ToString};
 use std::vec::Vec;
