@@ -132,20 +132,28 @@ async function dropFile(page, file) {
   await page.waitForFunction(() => document.querySelector("#capture-summary")?.dataset.aircraft !== undefined);
 }
 
+// `ridx capture --aircraft --json`: one line per aircraft, then the scene's line.
 function cliAircraft(file) {
-  return ridx("capture", "--aircraft", "--json", file).split("\n").filter((l) => l.trim()).map((l) => JSON.parse(l));
+  const lines = ridx("capture", "--aircraft", "--json", file).split("\n").filter((l) => l.trim()).map((l) => JSON.parse(l));
+  return { aircraft: lines.filter((l) => "aircraft" in l), scene: lines.find((l) => "scene" in l)?.scene };
 }
 
 test("dropped spoof-corpus captures: aircraft count and verdicts as the CLI gives them, and as the manifest says", async () => {
   const { page, problems } = await openPage();
   const manifest = readFileSync(path.join(root, "tests/data/spoof/MANIFEST.tsv"), "utf8").split("\n")
     .filter((l) => l && !l.startsWith("#")).map((l) => l.split("\t"));
-  for (const [file, verdict, reasons] of manifest.filter(([f]) => ["cloned_id.pcap", "honest_ble_legacy.pcap", "replayed.pcap"].includes(f))) {
+  // Columns by the header's names: file, aircraft, verdict, reasons that must be present.
+  const names = readFileSync(path.join(root, "tests/data/spoof/MANIFEST.tsv"), "utf8").split("\n")[0].replace(/^# /, "").split("\t");
+  const column = (row, name) => (names.indexOf(name) >= 0 ? row[names.indexOf(name)] : undefined);
+  for (const [file, verdict, reasons, count] of manifest.map((r) => [r[0], column(r, "verdict"), column(r, "reasons that must be present"), column(r, "aircraft")]).filter(([f]) => ["cloned_id.pcap", "honest_ble_legacy.pcap", "replayed.pcap"].includes(f))) {
     const full = path.join(root, "tests/data/spoof", file);
     await page.evaluate(() => { delete document.querySelector("#capture-summary").dataset.aircraft; });
     await dropFile(page, full);
-    const cli = cliAircraft(full);
+    const { aircraft: cli, scene } = cliAircraft(full);
+    assert.ok(scene, "the CLI's scene line");
+    assert.equal(await page.getAttribute("#scene-alarms", "data-alarms"), scene.alarms.map((a) => a.alarm).join(","), file);
     assert.equal(await page.getAttribute("#capture-summary", "data-aircraft"), String(cli.length), file);
+    if (count !== undefined) assert.equal(String(cli.length), count, `${file}: the manifest's aircraft count`);
     const verdicts = await page.$$eval("#verdict-table td[data-verdict]", (cells) => cells.map((c) => c.dataset.verdict));
     assert.deepEqual(verdicts, cli.map((a) => a.trust.verdict), file);
     assert.ok(verdicts.includes(verdict), `${file}: the manifest's ${verdict}`);
