@@ -5,7 +5,7 @@
 use ridx::dji::{FlightTelemetry, OcuSyncPayload, UserEntered, VersionFields, WifiDroneId, WifiRecord};
 use serde_json::{Value, json};
 
-use crate::j;
+use ridx::json as j;
 
 fn telemetry_json(t: &FlightTelemetry<'_>) -> Value {
     let mut value = json!({

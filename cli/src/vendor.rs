@@ -13,7 +13,8 @@ use ridx::transport::{RemoteIdFrame, Transport};
 use ridx::{Message, MessagePack};
 use serde_json::{Value, json};
 
-use crate::{address_text, j};
+use crate::address_text;
+use ridx::json as j;
 
 fn text(bytes: &[u8]) -> String {
     j::latin1(bytes)
