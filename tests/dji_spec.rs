@@ -48,7 +48,7 @@ fn record(version: usize) -> Vec<u8> {
 #[test]
 fn rows_tile_each_version() {
     for version in [1, 2] {
-        let mut covered = vec![false; 87];
+        let mut covered = [false; 87];
         for row in rows() {
             let Some(at) = row.offset[version - 1] else { continue };
             for slot in &mut covered[at..at + row.size] {
