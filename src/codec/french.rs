@@ -391,7 +391,8 @@ impl<'a> FrenchRemoteId<'a> {
     /// assert_eq!(beacon.latitude.map(|l| l.degrees()), Some(48.85837));
     /// assert_eq!(beacon.course.map(|c| c.degrees()), Some(270));
     /// let mut out = [0u8; 64];
-    /// assert_eq!(&out[..beacon.encode(&mut out)?], &tlvs);
+    /// let n = beacon.encode(&mut out)?;
+    /// assert_eq!(&out[..n], &tlvs);
     /// assert!(FrenchRemoteId::decode(&[0x0B, 0x02, 0x01, 0x68]).is_err()); // 360°
     /// # Ok::<(), ridx::french::FrenchError>(())
     /// ```
