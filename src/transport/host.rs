@@ -132,19 +132,32 @@ fn counter_and_payload_frame(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Location, Message, MessagePack};
     use proptest::prelude::*;
+
+    /// A Location of zeros (type 1, version 2), as bytes: the transport layer builds no messages.
+    const LOCATION: [u8; MESSAGE_SIZE] = {
+        let mut m = [0u8; MESSAGE_SIZE];
+        m[0] = 0x12;
+        m
+    };
+
+    /// A pack of that one Location: header `F2 19 01`, then the message.
+    fn pack() -> std::vec::Vec<u8> {
+        let mut p = std::vec![0xF2, 0x19, 1];
+        p.extend_from_slice(&LOCATION);
+        p
+    }
 
     #[test]
     fn service_data_and_advertising_data_give_the_same_frame() {
-        let message = Message::from(Location::default()).encode();
         let mut service = std::vec![OPEN_DRONE_ID_APP_CODE, 9];
-        service.extend_from_slice(&message);
+        service.extend_from_slice(&LOCATION);
         let from_service = ble_service_data([1; 6], &service).unwrap().unwrap();
         let mut adv = std::vec![(service.len() + 3) as u8, 0x16, 0xFA, 0xFF];
         adv.extend_from_slice(&service);
         assert_eq!(ble_advertising_data([1; 6], &adv).unwrap(), Some(from_service));
         assert_eq!((from_service.transport, from_service.counter), (Transport::BleLegacy, 9));
+        assert_eq!(from_service.payload, &LOCATION[..]);
         // A message cut short is an error, another application code is no frame.
         assert!(ble_service_data([1; 6], &service[..20]).is_err());
         assert_eq!(ble_service_data([1; 6], &[0x0E, 1, 2]).unwrap(), None);
@@ -152,24 +165,22 @@ mod tests {
 
     #[test]
     fn a_pack_in_service_data_is_extended_advertising_trimmed() {
-        let pack = MessagePack::new(&[Message::from(Location::default())]).unwrap().encode();
         let mut service = std::vec![OPEN_DRONE_ID_APP_CODE, 1];
-        service.extend_from_slice(pack.as_bytes());
+        service.extend_from_slice(&pack());
         service.extend_from_slice(&[0; 25]); // padding a transmitter appended
         let frame = ble_service_data([2; 6], &service).unwrap().unwrap();
-        assert_eq!((frame.transport, frame.payload), (Transport::BleExtended, pack.as_bytes()));
+        assert_eq!((frame.transport, frame.payload), (Transport::BleExtended, &pack()[..]));
     }
 
     #[test]
     fn a_vendor_element_reads_whole_or_as_its_body() {
-        let pack = MessagePack::new(&[Message::from(Location::default())]).unwrap().encode();
         let mut body = std::vec![0xFA, 0x0B, 0xBC, 0x0D, 4];
-        body.extend_from_slice(pack.as_bytes());
+        body.extend_from_slice(&pack());
         let mut whole = std::vec![VENDOR_SPECIFIC_IE, body.len() as u8];
         whole.extend_from_slice(&body);
         let frame = wifi_vendor_element([3; 6], &body).unwrap().unwrap();
         assert_eq!(wifi_vendor_element([3; 6], &whole).unwrap(), Some(frame));
-        assert_eq!((frame.counter, frame.payload), (4, pack.as_bytes()));
+        assert_eq!((frame.counter, frame.payload), (4, &pack()[..]));
         // A length that lies is refused; another vendor's element is no frame.
         whole[1] += 1;
         assert!(wifi_vendor_element([3; 6], &whole).is_err());
