@@ -346,6 +346,14 @@ fn main() -> ExitCode {
                     cli::live::profile_from_name(&profile)?,
                 ))
             });
+            // A bad option is the answer before any input is opened (a missing file must not hide it).
+            let (policy, trust, profile) = match trust {
+                Ok(options) => options,
+                Err(e) => {
+                    eprintln!("ridx capture: {e}");
+                    return ExitCode::from(2);
+                }
+            };
             #[cfg(feature = "pcap")]
             let opened = match &interface {
                 Some(name) => cli::interface::open_interface(name)
@@ -363,23 +371,16 @@ fn main() -> ExitCode {
                 }
             };
             let live_mode = aircraft && (follow || conflicts || file.is_none());
-            let status = match trust {
-                Ok((policy, trust, profile)) if live_mode => {
-                    let config = cli::live::live_config(conflicts, profile, policy);
-                    capture_live(&name, source, json, trust, config, &mut tap)
-                }
-                Ok((policy, trust, _)) => {
-                    let size = if follow {
-                        0
-                    } else {
-                        file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
-                    };
-                    capture(&name, source, size, aircraft, json, (&trust, policy), &mut tap)
-                }
-                Err(e) => {
-                    eprintln!("ridx capture: {e}");
-                    ExitCode::from(2)
-                }
+            let status = if live_mode {
+                let config = cli::live::live_config(conflicts, profile, policy);
+                capture_live(&name, source, json, trust, config, &mut tap)
+            } else {
+                let size = if follow {
+                    0
+                } else {
+                    file.as_deref().and_then(|f| std::fs::metadata(f).ok()).map_or(0, |m| m.len())
+                };
+                capture(&name, source, size, aircraft, json, (&trust, policy), &mut tap)
             };
             #[cfg(feature = "mqtt")]
             if let Some((publisher, _, _)) = publisher {
