@@ -9,6 +9,8 @@ pub mod interface;
 pub mod live;
 #[cfg(feature = "mqtt")]
 pub mod mqtt;
+#[cfg(feature = "serve")]
+pub mod serve;
 pub mod study;
 pub mod vendor;
 
