@@ -1,3 +1,5 @@
+// Why one file of ~1070 lines: the clap tree of every subcommand, and each subcommand's driver beside
+// it (capture, live, serve, fuse, simulate); the logic they drive lives in the CLI's library and ridx.
 //! `ridx`: decode and encode Remote ID messages from the command line.
 //!
 //! Every subcommand that takes inputs reads them from its arguments, or, with

@@ -1,3 +1,5 @@
+// Why one file of ~950 lines: one reader for pcap and pcapng, which share the record loop, the
+// link-type dispatch and the no-read-ahead contract; about 870 lines are code and its docs.
 //! Remote ID frames out of capture files: pcap and pcapng (feature `capture`).
 //!
 //! [`CaptureReader`] reads a capture made by Wireshark, tcpdump, the nRF
