@@ -32,7 +32,7 @@
 //! Every TLV may be absent (the reference leaves out a position of 0/0, an
 //! altitude of −1000 m, a speed of 255 and a course of 361); each appears at
 //! most once. A type this table does not define is kept as bytes
-//! ([`FrenchRemoteId::unknown_tlvs`]), never interpreted. The encoder writes
+//! ([`FrenchRemoteId::unknown`]), never interpreted. The encoder writes
 //! the TLVs in type order, as the reference does, then the unknown ones.
 
 use crate::{
