@@ -176,12 +176,21 @@ fn simulate(
     let pool = pool.build().map_err(|e| EvaluationError::new_err(format!("threads = {threads:?}: {e}")))?;
     let done = AtomicU64::new(0);
     let reported = AtomicU64::new(0);
+    let last_called = Mutex::new(0u64);
     let callback_error: Mutex<Option<PyErr>> = Mutex::new(None);
     let report = |n: u64| {
         let Some(callback) = &progress else { return };
         let now = done.fetch_add(n, Ordering::Relaxed) + n;
         let percent = now * 100 / total.max(1);
         if reported.fetch_max(percent, Ordering::Relaxed) < percent {
+            // Two workers can pass the percent test in one order and reach the
+            // GIL in the other: the last count called, under its lock, keeps the
+            // calls in order (the lock is always taken before the GIL).
+            let mut last = last_called.lock().unwrap_or_else(|p| p.into_inner());
+            if now <= *last {
+                return;
+            }
+            *last = now;
             Python::with_gil(|py| {
                 if let Err(e) = callback.call1(py, (now, total)) {
                     let mut slot = callback_error.lock().unwrap_or_else(|p| p.into_inner());
