@@ -10,7 +10,8 @@ fuzz_target!(|data: &[u8]| {
         let _ = ie.as_f3411().messages().count();
     }
     if let Ok(payload) = OcuSyncPayload::decode(data) {
-        assert_eq!(payload.crc_ok(), payload.crc_computed == ocusync_crc(&data[..89]));
+        // The verdict is the received CRC against the CRC of the first 89 bytes.
+        assert_eq!(payload.crc_ok(), payload.crc_received == ocusync_crc(&data[..89]));
         assert_eq!(OcuSyncPayload::decode_checked(data).is_ok(), payload.crc_ok());
     }
 });
