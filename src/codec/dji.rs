@@ -373,19 +373,11 @@ impl<'a> FlightTelemetry<'a> {
             .flatten();
         let system = match self.version_fields {
             VersionFields::V2 { app_latitude, app_longitude, .. } if app_latitude.0 != 0 || app_longitude.0 != 0 => {
-                match (
-                    Angle::latitude("operator_latitude", app_latitude.degrees()),
-                    Angle::longitude("operator_longitude", app_longitude.degrees()),
-                ) {
-                    (Ok(lat), Ok(lon)) => Some(
-                        System::default()
-                            .with_operator_location_type(OperatorLocationType::LIVE_GNSS)
-                            .with_operator_latitude(lat)
-                            .with_operator_longitude(lon)
-                            .with_area_count(1),
-                    ),
-                    _ => None,
-                }
+                System::at_operator_position(
+                    OperatorLocationType::LIVE_GNSS,
+                    app_latitude.degrees(),
+                    app_longitude.degrees(),
+                )
             }
             _ => None,
         };

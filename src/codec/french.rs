@@ -589,19 +589,7 @@ impl FrenchRemoteId<'_> {
         };
         let system = match (self.takeoff_latitude, self.takeoff_longitude) {
             (Some(latitude), Some(longitude)) => {
-                match (
-                    Angle::latitude("operator_latitude", latitude.degrees()),
-                    Angle::longitude("operator_longitude", longitude.degrees()),
-                ) {
-                    (Ok(lat), Ok(lon)) => Some(
-                        System::default()
-                            .with_operator_location_type(OperatorLocationType::TAKEOFF)
-                            .with_operator_latitude(lat)
-                            .with_operator_longitude(lon)
-                            .with_area_count(1),
-                    ),
-                    _ => None,
-                }
+                System::at_operator_position(OperatorLocationType::TAKEOFF, latitude.degrees(), longitude.degrees())
             }
             _ => None,
         };

@@ -126,6 +126,25 @@ pub struct System(Bytes);
 wire_image!(System, checked by type MESSAGE_TYPE);
 
 impl System {
+    /// A System message with only an operator position (and the one area
+    /// F3411 requires), as the formats other than F3411 give it: `None`
+    /// when either coordinate is out of range.
+    pub(crate) fn at_operator_position(
+        location_type: OperatorLocationType,
+        latitude_deg: f64,
+        longitude_deg: f64,
+    ) -> Option<System> {
+        let latitude = crate::Angle::latitude("operator_latitude", latitude_deg).ok()?;
+        let longitude = crate::Angle::longitude("operator_longitude", longitude_deg).ok()?;
+        Some(
+            System::default()
+                .with_operator_location_type(location_type)
+                .with_operator_latitude(latitude)
+                .with_operator_longitude(longitude)
+                .with_area_count(1),
+        )
+    }
+
     code_field! {
         /// Source of the operator location.
         operator_location_type / set_operator_location_type / with_operator_location_type: OperatorLocationType =
